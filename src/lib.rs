@@ -1,0 +1,21 @@
+//! rotorlab — a flexible multi-support journal-bearing rotor, from the Reynolds equation
+//! to Campbell diagrams, built to run in the browser.
+//!
+//! The physics core (everything except [`web`]) is pure Rust with no wasm or JavaScript
+//! dependency and is tested natively. Module map, one module per physical idea:
+//!
+//! * [`film`] — oil-film geometry, the finite-length Reynolds solve, forces, moments and the
+//!   eight dynamic coefficients of one journal bearing (paper §2.3, eqs. 7–11, 16).
+//! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
+//!   (paper §2.2, eqs. 1–2, 15).
+//! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
+//!
+//! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
+//! α inclination azimuth, M_r flexible-deformation index.
+
+pub mod film;
+pub mod rotor;
+pub mod web;
+
+/// The crate version, as built.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
