@@ -13,6 +13,7 @@
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
 //! α inclination azimuth, M_r flexible-deformation index.
 
+pub mod equilibrium;
 pub mod film;
 pub mod rotor;
 pub mod web;
