@@ -168,7 +168,7 @@ fn evaluate<F: JournalFilms>(
     for i in 0..films.count() {
         let u = [u_b[4 * i], u_b[4 * i + 2], s[2 * i], s[2 * i + 1]];
         let r = films.reaction(i, u)?;
-        if !(r.h_min > h_floor) {
+        if r.h_min.is_nan() || r.h_min <= h_floor {
             return Err(EquilibriumError::FilmContact {
                 journal: i,
                 h_min: r.h_min,
