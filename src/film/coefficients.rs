@@ -1,0 +1,332 @@
+//! Linearised film coefficients: the eight stiffness and damping coefficients of eq. 16 by
+//! centred differences (as the paper), and the exact tangent (4 × 4 Jacobian of force and
+//! moment with respect to displacement, slope and their rates) from the factorised
+//! Reynolds matrix.
+
+use super::error::FilmError;
+use super::forces::{check_omega, integrate, FilmSolution};
+use super::geometry::JournalState;
+use super::reynolds::FilmSolver;
+use serde::{Deserialize, Serialize};
+
+/// Perturbation sizes of the centred differences (eq. 16), dimensionless.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CoefficientOptions {
+    /// Δx / C (and Δy / C). The paper's baseline: 1e-4.
+    pub displacement_step: f64,
+    /// Δẋ / (C |Ω|) (and Δẏ). The paper's baseline: 1e-4.
+    pub velocity_step: f64,
+}
+
+impl Default for CoefficientOptions {
+    fn default() -> Self {
+        Self {
+            displacement_step: 1e-4,
+            velocity_step: 1e-4,
+        }
+    }
+}
+
+/// The eight linearised film coefficients of eq. 16 at one operating point, row-major
+/// `[[xx, xy], [yx, yy]]`: K_ij = −∂F_i/∂x_j, C_ij = −∂F_i/∂ẋ_j.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DynamicCoefficients {
+    /// Stiffness K, N/m.
+    pub k: [[f64; 2]; 2],
+    /// Damping C, N·s/m.
+    pub c: [[f64; 2]; 2],
+    /// K C_r / W (C_r the radial clearance, W the load magnitude); `None` at zero load.
+    pub k_dimensionless: Option<[[f64; 2]; 2]>,
+    /// C |Ω| C_r / W; `None` at zero load.
+    pub c_dimensionless: Option<[[f64; 2]; 2]>,
+    /// Load magnitude W = |F| at the operating point, N.
+    pub load_n: f64,
+}
+
+impl DynamicCoefficients {
+    fn new(k: [[f64; 2]; 2], c: [[f64; 2]; 2], load: f64, clearance: f64, omega: f64) -> Self {
+        let scale = |m: [[f64; 2]; 2], f: f64| m.map(|row| row.map(|v| v * f));
+        let (k_dimensionless, c_dimensionless) = if load > 0.0 {
+            (
+                Some(scale(k, clearance / load)),
+                Some(scale(c, clearance * omega.abs() / load)),
+            )
+        } else {
+            (None, None)
+        };
+        Self {
+            k,
+            c,
+            k_dimensionless,
+            c_dimensionless,
+            load_n: load,
+        }
+    }
+}
+
+/// Derivatives of the generalised force f = [F_x, F_y, M_φx, M_φy] (N, N, N·m, N·m) of one
+/// bearing with respect to the journal state, exact for the discrete model (tangent of the
+/// factorised system; cavitated set frozen).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FilmJacobian {
+    /// ∂f_i/∂d_j with d = [x (m), y (m), S_x, S_y]: units N/m, N, N·m/m, N·m.
+    pub displacement: [[f64; 4]; 4],
+    /// ∂f_i/∂v_j with v = [ẋ (m/s), ẏ (m/s), Ṡ_x (1/s), Ṡ_y (1/s)].
+    pub velocity: [[f64; 4]; 4],
+}
+
+impl FilmJacobian {
+    /// The 2 × 2 stiffness K_ij = −∂F_i/∂x_j (N/m), comparable with eq. 16.
+    pub fn stiffness(&self) -> [[f64; 2]; 2] {
+        let d = &self.displacement;
+        [[-d[0][0], -d[0][1]], [-d[1][0], -d[1][1]]]
+    }
+
+    /// The 2 × 2 damping C_ij = −∂F_i/∂ẋ_j (N·s/m).
+    pub fn damping(&self) -> [[f64; 2]; 2] {
+        let v = &self.velocity;
+        [[-v[0][0], -v[0][1]], [-v[1][0], -v[1][1]]]
+    }
+
+    /// The 4 × 4 stiffness −∂f/∂d reordered to the per-node DOF order q = [x, φx, y, φy]
+    /// with generalised forces [F_x, M_φx, F_y, M_φy] (slopes stand for φx, φy).
+    pub fn stiffness_dof_order(&self) -> [[f64; 4]; 4] {
+        reorder(&self.displacement)
+    }
+
+    /// The 4 × 4 damping −∂f/∂v in the DOF order q = [x, φx, y, φy].
+    pub fn damping_dof_order(&self) -> [[f64; 4]; 4] {
+        reorder(&self.velocity)
+    }
+}
+
+/// −J with rows/columns mapped from [x, y, S_x, S_y] to [x, φx, y, φy].
+fn reorder(j: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    const MAP: [usize; 4] = [0, 2, 1, 3];
+    let mut out = [[0.0; 4]; 4];
+    for (r, row) in out.iter_mut().enumerate() {
+        for (c, v) in row.iter_mut().enumerate() {
+            *v = -j[MAP[r]][MAP[c]];
+        }
+    }
+    out
+}
+
+/// The state derivative a tangent solve differentiates along.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Direction {
+    /// ξ, η, S_x, S_y (per unit of the dimensionless quantity).
+    Displacement(usize),
+    /// ẋ, ẏ (per m/s), Ṡ_x, Ṡ_y (per 1/s).
+    Velocity(usize),
+}
+
+impl FilmSolver {
+    /// The eight coefficients of eq. 16 by centred differences with the paper's baseline
+    /// steps (1e-4), plus the solution at the operating point.
+    pub fn coefficients(
+        &mut self,
+        state: &JournalState,
+        omega_rad_s: f64,
+    ) -> Result<(FilmSolution, DynamicCoefficients), FilmError> {
+        self.coefficients_with(state, omega_rad_s, &CoefficientOptions::default())
+    }
+
+    /// The eight coefficients of eq. 16 by centred differences with the given steps.
+    ///
+    /// Velocity perturbations (Δẋ = δ_v C |Ω|) change only the right-hand side and reuse
+    /// the factorisation of the operating point; displacement perturbations (Δx = δ_x C)
+    /// refactorise. Four factorisations and nine solves in all for half-Sommerfeld. After
+    /// the call the solver's pressure field is that of the operating point.
+    pub fn coefficients_with(
+        &mut self,
+        state: &JournalState,
+        omega_rad_s: f64,
+        options: &CoefficientOptions,
+    ) -> Result<(FilmSolution, DynamicCoefficients), FilmError> {
+        check_omega(omega_rad_s)?;
+        if omega_rad_s == 0.0 {
+            return Err(FilmError::InvalidParameter {
+                name: "omega_rad_s",
+                value: omega_rad_s,
+                reason: "must be non-zero for dimensionless coefficient steps",
+            });
+        }
+        for (name, value) in [
+            ("displacement_step", options.displacement_step),
+            ("velocity_step", options.velocity_step),
+        ] {
+            if !(value.is_finite() && value > 0.0 && value < 0.1) {
+                return Err(FilmError::InvalidParameter {
+                    name,
+                    value,
+                    reason: "must lie in (0, 0.1)",
+                });
+            }
+        }
+        let c_r = self.bearing.clearance_m;
+        let base = self.solve(state, omega_rad_s)?;
+        self.saved_p.copy_from_slice(&self.p);
+        self.saved_active.copy_from_slice(&self.active);
+
+        // Velocity perturbations: same film field, same factor.
+        let dv = options.velocity_step * c_r * omega_rad_s.abs();
+        let mut c = [[0.0; 2]; 2];
+        for j in 0..2 {
+            let mut f = [[0.0; 4]; 2];
+            for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
+                let mut s = *state;
+                if j == 0 {
+                    s.x_dot_m_s += sign * dv;
+                } else {
+                    s.y_dot_m_s += sign * dv;
+                }
+                self.active.copy_from_slice(&self.saved_active);
+                self.solve_pressure(&s, omega_rad_s, true)?;
+                f[side] = self.generalised_force();
+            }
+            for (i, row) in c.iter_mut().enumerate() {
+                row[j] = -(f[0][i] - f[1][i]) / (2.0 * dv);
+            }
+        }
+
+        // Displacement perturbations: new film fields.
+        let dx = options.displacement_step;
+        let mut k = [[0.0; 2]; 2];
+        for j in 0..2 {
+            let mut f = [[0.0; 4]; 2];
+            for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
+                let mut s = *state;
+                if j == 0 {
+                    s.xi += sign * dx;
+                } else {
+                    s.eta += sign * dx;
+                }
+                self.set_geometry(&s)?;
+                self.active.copy_from_slice(&self.saved_active);
+                self.solve_pressure(&s, omega_rad_s, true)?;
+                f[side] = self.generalised_force();
+            }
+            for (i, row) in k.iter_mut().enumerate() {
+                row[j] = -(f[0][i] - f[1][i]) / (2.0 * dx * c_r);
+            }
+        }
+        // Leave the operating point's field behind (the factor is stale).
+        self.p.copy_from_slice(&self.saved_p);
+        self.active.copy_from_slice(&self.saved_active);
+        self.factor_valid = false;
+        self.set_last(state, omega_rad_s);
+        let all = k.iter().chain(c.iter()).flatten();
+        if all.into_iter().any(|v| !v.is_finite()) {
+            return Err(FilmError::NonFiniteResult {
+                what: "dynamic coefficients",
+            });
+        }
+        Ok((
+            base,
+            DynamicCoefficients::new(k, c, base.load_capacity_n, c_r, omega_rad_s),
+        ))
+    }
+
+    /// The exact tangent of the discrete model at `state`: one factorisation and eight
+    /// back-substitutions (A dP = ∂b − ∂A P for displacements and slopes, A dP = ∂b for
+    /// their rates), integrated over the pressurised nodes.
+    pub fn jacobian(
+        &mut self,
+        state: &JournalState,
+        omega_rad_s: f64,
+    ) -> Result<(FilmSolution, FilmJacobian), FilmError> {
+        let base = self.solve(state, omega_rad_s)?;
+        let c_r = self.bearing.clearance_m;
+        let mut jac = FilmJacobian {
+            displacement: [[0.0; 4]; 4],
+            velocity: [[0.0; 4]; 4],
+        };
+        for q in 0..4 {
+            let col = self.tangent_column(omega_rad_s, Direction::Displacement(q));
+            let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
+            for (i, row) in jac.displacement.iter_mut().enumerate() {
+                row[q] = col[i] * unit;
+            }
+            let col = self.tangent_column(omega_rad_s, Direction::Velocity(q));
+            for (i, row) in jac.velocity.iter_mut().enumerate() {
+                row[q] = col[i];
+            }
+        }
+        let all = jac.displacement.iter().chain(jac.velocity.iter()).flatten();
+        if all.into_iter().any(|v| !v.is_finite()) {
+            return Err(FilmError::NonFiniteResult {
+                what: "film Jacobian",
+            });
+        }
+        Ok((base, jac))
+    }
+
+    /// d[F_x, F_y, M_φx, M_φy] along one state direction, using the current factor (call
+    /// right after a solve of the state to differentiate at).
+    pub(super) fn tangent_column(&mut self, omega: f64, dir: Direction) -> [f64; 4] {
+        debug_assert!(self.factor_valid);
+        let (nt, nz, m, k) = (self.nt, self.nz, self.m, self.k_tilt);
+        let c_r = self.bearing.clearance_m;
+        let dt2 = self.d_theta * self.d_theta;
+        let g = |q: usize, c: f64, sn: f64, z: f64| match q {
+            0 => -c,
+            1 => -sn,
+            2 => -k * z * c,
+            _ => -k * z * sn,
+        };
+        for i in 0..nt {
+            let im1 = if i == 0 { nt - 1 } else { i - 1 };
+            let ip1 = if i + 1 == nt { 0 } else { i + 1 };
+            for jj in 0..m {
+                let node = i * m + jj;
+                let value = if self.is_dirichlet(node) {
+                    0.0
+                } else {
+                    let z = self.z_n[jj + 1];
+                    match dir {
+                        Direction::Velocity(q) => {
+                            let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
+                            -2.0 * dt2 * unit * g(q, self.cos_n[i], self.sin_n[i], z)
+                        }
+                        Direction::Displacement(q) => {
+                            let ge = g(q, self.cos_h[i], self.sin_h[i], z);
+                            let gw = g(q, self.cos_h[im1], self.sin_h[im1], z);
+                            let gn = g(q, self.cos_n[i], self.sin_n[i], self.z_h[jj + 1]);
+                            let gs = g(q, self.cos_n[i], self.sin_n[i], self.z_h[jj]);
+                            let he = self.h_t[node];
+                            let hw = self.h_t[im1 * m + jj];
+                            let hn = self.h_z[i * (nz - 1) + jj + 1];
+                            let hs = self.h_z[i * (nz - 1) + jj];
+                            let pc = self.p[node];
+                            let pe = self.p[ip1 * m + jj];
+                            let pw = self.p[im1 * m + jj];
+                            let pn = if jj + 1 < m { self.p[node + 1] } else { 0.0 };
+                            let ps = if jj > 0 { self.p[node - 1] } else { 0.0 };
+                            let da_p = 3.0
+                                * (he * he * ge * (pc - pe)
+                                    + hw * hw * gw * (pc - pw)
+                                    + self.beta
+                                        * (hn * hn * gn * (pc - pn) + hs * hs * gs * (pc - ps)));
+                            let db = -omega * self.d_theta * (ge - gw);
+                            db - da_p
+                        }
+                    }
+                };
+                self.work[self.index[node]] = value;
+            }
+        }
+        self.band.solve_in_place(&mut self.work);
+        for node in 0..nt * m {
+            self.dp[node] = self.work[self.index[node]];
+        }
+        let dp = &self.dp;
+        integrate(self, |node| {
+            if self.carries_pressure(node) {
+                dp[node]
+            } else {
+                0.0
+            }
+        })
+    }
+}
