@@ -15,6 +15,10 @@ pub(crate) struct BandCholesky {
     n: usize,
     b: usize,
     data: Vec<f64>,
+    /// 1 / L[k, k] after `factor`.
+    inv_diag: Vec<f64>,
+    /// Use the AVX2 + FMA kernels (x86-64, detected once at construction).
+    fma: bool,
 }
 
 impl BandCholesky {
@@ -24,6 +28,8 @@ impl BandCholesky {
             n,
             b,
             data: vec![0.0; n * (b + 1)],
+            inv_diag: vec![0.0; n],
+            fma: detect_fma(),
         }
     }
 
@@ -53,69 +59,220 @@ impl BandCholesky {
 
     /// In-place Cholesky factorisation. A non-positive or non-finite pivot is an error.
     pub(crate) fn factor(&mut self) -> Result<(), FilmError> {
-        let (n, b) = (self.n, self.b);
-        let s = b + 1;
-        let data = &mut self.data[..];
-        for k in 0..n {
-            let base = k * s;
-            let pivot = data[base];
-            if !(pivot > 0.0 && pivot.is_finite()) {
-                return Err(FilmError::NotPositiveDefinite { index: k, pivot });
-            }
-            let lkk = pivot.sqrt();
-            data[base] = lkk;
-            let bk = b.min(n - 1 - k);
-            let inv = 1.0 / lkk;
-            for v in &mut data[base + 1..=base + bk] {
-                *v *= inv;
-            }
-            for d in 1..=bk {
-                let (head, tail) = data.split_at_mut((k + d) * s);
-                let v = head[base + d];
-                if v == 0.0 {
-                    continue;
-                }
-                let src = &head[base + d..=base + bk];
-                let dst = &mut tail[..=bk - d];
-                for (x, y) in dst.iter_mut().zip(src) {
-                    *x -= v * y;
-                }
-            }
+        #[cfg(target_arch = "x86_64")]
+        if self.fma {
+            // SAFETY: `fma` is set only when the CPU reports AVX2 and FMA.
+            return unsafe { factor_avx2(self.n, self.b, &mut self.data, &mut self.inv_diag) };
         }
-        Ok(())
+        factor_kernel::<false>(self.n, self.b, &mut self.data, &mut self.inv_diag)
     }
 
     /// Solves A x = r in place (`x` holds r on entry), using the factor.
     pub(crate) fn solve_in_place(&self, x: &mut [f64]) {
-        let (n, b) = (self.n, self.b);
-        let s = b + 1;
-        let data = &self.data[..];
-        // L y = r (column oriented).
-        for k in 0..n {
-            let base = k * s;
-            let yk = x[k] / data[base];
-            x[k] = yk;
-            let bk = b.min(n - 1 - k);
-            if yk != 0.0 {
-                for (xi, l) in x[k + 1..=k + bk]
-                    .iter_mut()
-                    .zip(&data[base + 1..=base + bk])
-                {
-                    *xi -= l * yk;
-                }
+        #[cfg(target_arch = "x86_64")]
+        if self.fma {
+            // SAFETY: `fma` is set only when the CPU reports AVX2 and FMA.
+            return unsafe { solve_avx2(self.n, self.b, &self.data, &self.inv_diag, x) };
+        }
+        solve_kernel::<false>(self.n, self.b, &self.data, &self.inv_diag, x)
+    }
+
+    /// Solves A X = R for `R` right-hand sides at once, stored row by row: `x[k][r]` is
+    /// unknown k of right-hand side r (better use of the vector units than R solves).
+    pub(crate) fn solve_multi_in_place<const R: usize>(&self, x: &mut [[f64; R]]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.fma {
+            // SAFETY: `fma` is set only when the CPU reports AVX2 and FMA.
+            return unsafe { solve_multi_avx2::<R>(self.n, self.b, &self.data, &self.inv_diag, x) };
+        }
+        solve_multi_kernel::<R, false>(self.n, self.b, &self.data, &self.inv_diag, x)
+    }
+}
+
+/// Whether the AVX2 + FMA kernels can run (x86-64 only, detected at run time).
+fn detect_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn factor_avx2(
+    n: usize,
+    b: usize,
+    data: &mut [f64],
+    inv_diag: &mut [f64],
+) -> Result<(), FilmError> {
+    factor_kernel::<true>(n, b, data, inv_diag)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn solve_avx2(n: usize, b: usize, data: &[f64], inv_diag: &[f64], x: &mut [f64]) {
+    solve_kernel::<true>(n, b, data, inv_diag, x)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn solve_multi_avx2<const R: usize>(
+    n: usize,
+    b: usize,
+    data: &[f64],
+    inv_diag: &[f64],
+    x: &mut [[f64; R]],
+) {
+    solve_multi_kernel::<R, true>(n, b, data, inv_diag, x)
+}
+
+/// dst −= v · src (fused multiply–add when `FMA`).
+#[inline(always)]
+fn axpy<const FMA: bool>(dst: &mut [f64], src: &[f64], v: f64) {
+    if FMA {
+        for (x, y) in dst.iter_mut().zip(src) {
+            *x = (-v).mul_add(*y, *x);
+        }
+    } else {
+        for (x, y) in dst.iter_mut().zip(src) {
+            *x -= v * y;
+        }
+    }
+}
+
+/// Σ a_i b_i with four independent partial sums (vectorisable).
+#[inline(always)]
+fn dot<const FMA: bool>(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] = if FMA {
+                x[l].mul_add(y[l], acc[l])
+            } else {
+                acc[l] + x[l] * y[l]
+            };
+        }
+    }
+    let mut sum = (acc[0] + acc[2]) + (acc[1] + acc[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        sum += x * y;
+    }
+    sum
+}
+
+#[inline(always)]
+fn factor_kernel<const FMA: bool>(
+    n: usize,
+    b: usize,
+    data: &mut [f64],
+    inv_diag: &mut [f64],
+) -> Result<(), FilmError> {
+    let s = b + 1;
+    for k in 0..n {
+        let (head, tail) = data.split_at_mut((k + 1) * s);
+        let col = &mut head[k * s..];
+        let pivot = col[0];
+        if !(pivot > 0.0 && pivot.is_finite()) {
+            return Err(FilmError::NotPositiveDefinite { index: k, pivot });
+        }
+        let lkk = pivot.sqrt();
+        col[0] = lkk;
+        let bk = b.min(n - 1 - k);
+        let inv = 1.0 / lkk;
+        inv_diag[k] = inv;
+        for v in &mut col[1..=bk] {
+            *v *= inv;
+        }
+        let col = &col[..=bk];
+        for d in 1..=bk {
+            let v = col[d];
+            if v != 0.0 {
+                let start = (d - 1) * s;
+                axpy::<FMA>(&mut tail[start..start + bk - d + 1], &col[d..], v);
             }
         }
-        // Lᵀ x = y (row oriented: dot products along columns of L).
-        for k in (0..n).rev() {
-            let base = k * s;
-            let bk = b.min(n - 1 - k);
-            let dot: f64 = x[k + 1..=k + bk]
-                .iter()
-                .zip(&data[base + 1..=base + bk])
-                .map(|(xi, l)| xi * l)
-                .sum();
-            x[k] = (x[k] - dot) / data[base];
+    }
+    Ok(())
+}
+
+#[inline(always)]
+fn solve_kernel<const FMA: bool>(n: usize, b: usize, data: &[f64], inv: &[f64], x: &mut [f64]) {
+    let s = b + 1;
+    // L y = r (column oriented).
+    for k in 0..n {
+        let col = &data[k * s..];
+        let yk = x[k] * inv[k];
+        x[k] = yk;
+        let bk = b.min(n - 1 - k);
+        if yk != 0.0 {
+            axpy::<FMA>(&mut x[k + 1..=k + bk], &col[1..=bk], yk);
         }
+    }
+    // Lᵀ x = y (dot products along the columns of L). The term in x[k+1], which was
+    // computed last, is added last so that the rest of the dot product overlaps.
+    for k in (0..n).rev() {
+        let col = &data[k * s..];
+        let bk = b.min(n - 1 - k);
+        let mut v = x[k];
+        if bk >= 1 {
+            v -= dot::<FMA>(&x[k + 2..=k + bk], &col[2..=bk]);
+            v -= col[1] * x[k + 1];
+        }
+        x[k] = v * inv[k];
+    }
+}
+
+#[inline(always)]
+fn solve_multi_kernel<const R: usize, const FMA: bool>(
+    n: usize,
+    b: usize,
+    data: &[f64],
+    inv: &[f64],
+    x: &mut [[f64; R]],
+) {
+    let s = b + 1;
+    let fmadd = |acc: f64, l: f64, v: f64| {
+        if FMA {
+            (-l).mul_add(v, acc)
+        } else {
+            acc - l * v
+        }
+    };
+    for k in 0..n {
+        let col = &data[k * s..];
+        let bk = b.min(n - 1 - k);
+        let (head, tail) = x.split_at_mut(k + 1);
+        let yk = &mut head[k];
+        for v in yk.iter_mut() {
+            *v *= inv[k];
+        }
+        let yk = *yk;
+        for (row, &l) in tail[..bk].iter_mut().zip(&col[1..=bk]) {
+            for r in 0..R {
+                row[r] = fmadd(row[r], l, yk[r]);
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let col = &data[k * s..];
+        let bk = b.min(n - 1 - k);
+        let (head, tail) = x.split_at_mut(k + 1);
+        let mut acc = head[k];
+        for (row, &l) in tail[..bk].iter().zip(&col[1..=bk]) {
+            for r in 0..R {
+                acc[r] = fmadd(acc[r], l, row[r]);
+            }
+        }
+        for v in acc.iter_mut() {
+            *v *= inv[k];
+        }
+        head[k] = acc;
     }
 }
 
@@ -161,6 +318,17 @@ mod tests {
             );
         }
         assert_eq!(band.order(), n);
+        let mut multi: Vec<[f64; 3]> = (0..n).map(|i| [(i as f64).sin() + 0.5, 1.0, 0.0]).collect();
+        band.solve_multi_in_place(&mut multi);
+        let ones = dense
+            .lu()
+            .solve(&nalgebra::DVector::from_element(n, 1.0))
+            .unwrap();
+        for i in 0..n {
+            assert!((multi[i][0] - expected[i]).abs() < 1e-12);
+            assert!((multi[i][1] - ones[i]).abs() < 1e-12);
+            assert_eq!(multi[i][2], 0.0);
+        }
     }
 
     #[test]

@@ -54,11 +54,13 @@ pub struct Grid {
 }
 
 impl Grid {
-    /// The default production grid, chosen by the mesh study of docs/validation.md
-    /// (coefficients within 1 % of the 2× refined grid at ε = 0.8).
+    /// The default production grid, 72 × 15, chosen by the mesh study of
+    /// docs/validation.md: with half-Sommerfeld cavitation its eight coefficients lie within
+    /// 0.8 % (of the largest coefficient) of the 2× refined grid at ε = 0.8 for
+    /// 0.25 ≤ L/D ≤ 2.
     pub const DEFAULT: Grid = Grid {
         n_theta: 72,
-        n_z: 17,
+        n_z: 15,
     };
 
     /// Largest band storage accepted (doubles), about 160 MB.

@@ -4,7 +4,7 @@
 //! Reynolds matrix.
 
 use super::error::FilmError;
-use super::forces::{check_omega, integrate, FilmSolution};
+use super::forces::{check_omega, integrate_field, FilmSolution};
 use super::geometry::JournalState;
 use super::reynolds::FilmSolver;
 use serde::{Deserialize, Serialize};
@@ -242,15 +242,22 @@ impl FilmSolver {
             displacement: [[0.0; 4]; 4],
             velocity: [[0.0; 4]; 4],
         };
+        let dirs = [
+            Direction::Displacement(0),
+            Direction::Displacement(1),
+            Direction::Displacement(2),
+            Direction::Displacement(3),
+            Direction::Velocity(0),
+            Direction::Velocity(1),
+            Direction::Velocity(2),
+            Direction::Velocity(3),
+        ];
+        let cols = self.tangent_columns(omega_rad_s, &dirs);
         for q in 0..4 {
-            let col = self.tangent_column(omega_rad_s, Direction::Displacement(q));
             let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
-            for (i, row) in jac.displacement.iter_mut().enumerate() {
-                row[q] = col[i] * unit;
-            }
-            let col = self.tangent_column(omega_rad_s, Direction::Velocity(q));
-            for (i, row) in jac.velocity.iter_mut().enumerate() {
-                row[q] = col[i];
+            for i in 0..4 {
+                jac.displacement[i][q] = cols[q][i] * unit;
+                jac.velocity[i][q] = cols[4 + q][i];
             }
         }
         let all = jac.displacement.iter().chain(jac.velocity.iter()).flatten();
@@ -262,10 +269,10 @@ impl FilmSolver {
         Ok((base, jac))
     }
 
-    /// d[F_x, F_y, M_φx, M_φy] along one state direction, using the current factor (call
-    /// right after a solve of the state to differentiate at).
-    pub(super) fn tangent_column(&mut self, omega: f64, dir: Direction) -> [f64; 4] {
-        debug_assert!(self.factor_valid);
+    /// d[F_x, F_y, M_φx, M_φy] along up to eight state directions at once, using the
+    /// current factor (call right after a solve of the state to differentiate at).
+    pub(super) fn tangent_columns(&mut self, omega: f64, dirs: &[Direction]) -> [[f64; 4]; 8] {
+        debug_assert!(self.factor_valid && dirs.len() <= 8);
         let (nt, nz, m, k) = (self.nt, self.nz, self.m, self.k_tilt);
         let c_r = self.bearing.clearance_m;
         let dt2 = self.d_theta * self.d_theta;
@@ -280,11 +287,23 @@ impl FilmSolver {
             let ip1 = if i + 1 == nt { 0 } else { i + 1 };
             for jj in 0..m {
                 let node = i * m + jj;
-                let value = if self.is_dirichlet(node) {
-                    0.0
-                } else {
-                    let z = self.z_n[jj + 1];
-                    match dir {
+                let row = &mut self.work8[self.index[node]];
+                *row = [0.0; 8];
+                if self.groove[i] || self.active[node] {
+                    continue;
+                }
+                let z = self.z_n[jj + 1];
+                let he = self.h_t[node];
+                let hw = self.h_t[im1 * m + jj];
+                let hn = self.h_z[i * (nz - 1) + jj + 1];
+                let hs = self.h_z[i * (nz - 1) + jj];
+                let pc = self.p[node];
+                let pe = self.p[ip1 * m + jj];
+                let pw = self.p[im1 * m + jj];
+                let pn = if jj + 1 < m { self.p[node + 1] } else { 0.0 };
+                let ps = if jj > 0 { self.p[node - 1] } else { 0.0 };
+                for (r, dir) in dirs.iter().enumerate() {
+                    row[r] = match *dir {
                         Direction::Velocity(q) => {
                             let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
                             -2.0 * dt2 * unit * g(q, self.cos_n[i], self.sin_n[i], z)
@@ -294,15 +313,6 @@ impl FilmSolver {
                             let gw = g(q, self.cos_h[im1], self.sin_h[im1], z);
                             let gn = g(q, self.cos_n[i], self.sin_n[i], self.z_h[jj + 1]);
                             let gs = g(q, self.cos_n[i], self.sin_n[i], self.z_h[jj]);
-                            let he = self.h_t[node];
-                            let hw = self.h_t[im1 * m + jj];
-                            let hn = self.h_z[i * (nz - 1) + jj + 1];
-                            let hs = self.h_z[i * (nz - 1) + jj];
-                            let pc = self.p[node];
-                            let pe = self.p[ip1 * m + jj];
-                            let pw = self.p[im1 * m + jj];
-                            let pn = if jj + 1 < m { self.p[node + 1] } else { 0.0 };
-                            let ps = if jj > 0 { self.p[node - 1] } else { 0.0 };
                             let da_p = 3.0
                                 * (he * he * ge * (pc - pe)
                                     + hw * hw * gw * (pc - pw)
@@ -311,22 +321,18 @@ impl FilmSolver {
                             let db = -omega * self.d_theta * (ge - gw);
                             db - da_p
                         }
-                    }
-                };
-                self.work[self.index[node]] = value;
+                    };
+                }
             }
         }
-        self.band.solve_in_place(&mut self.work);
-        for node in 0..nt * m {
-            self.dp[node] = self.work[self.index[node]];
-        }
-        let dp = &self.dp;
-        integrate(self, |node| {
-            if self.carries_pressure(node) {
-                dp[node]
-            } else {
-                0.0
+        self.band.solve_multi_in_place(&mut self.work8);
+        let mut out = [[0.0; 4]; 8];
+        for (r, col) in out.iter_mut().enumerate().take(dirs.len()) {
+            for node in 0..nt * m {
+                self.dp[node] = self.work8[self.index[node]][r];
             }
-        })
+            *col = integrate_field(self, &self.p, Some(&self.dp));
+        }
+        out
     }
 }

@@ -3,7 +3,7 @@
 //! capacity, attitude angle and Sommerfeld number.
 
 use super::error::FilmError;
-use super::geometry::JournalState;
+use super::geometry::{angle_in_period, JournalState};
 use super::reynolds::{wrap_angle, FilmSolver};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -69,13 +69,7 @@ impl FilmSolver {
 
     /// Force and moment [F_x, F_y, M_φx, M_φy] (N, N·m) of the current pressure field.
     pub(super) fn generalised_force(&self) -> [f64; 4] {
-        integrate(self, |node| {
-            if self.carries_pressure(node) {
-                self.p[node]
-            } else {
-                0.0
-            }
-        })
+        integrate_field(self, &self.p, None)
     }
 
     /// Builds the full solution summary from the current pressure field.
@@ -161,33 +155,77 @@ impl FilmSolver {
         };
         let (ti, ci) = fit(pw, pe);
         let (tj, cj) = fit(ps, pn);
-        let theta = ((i as f64 + ti) * self.d_theta).rem_euclid(TAU);
+        let theta = angle_in_period((i as f64 + ti) * self.d_theta);
         let z = self.z_n[jj + 1] + tj * self.d_z;
         (pc + ci + cj, theta, z)
     }
 }
 
-/// Integrates a nodal field g (in units of P̂, interior nodes `i m + jj`) by composite
-/// Simpson into [F_x, F_y, M_φx, M_φy] = −6μ(R/C)² R L ∫∫ g [cos θ, sin θ, L z* cos θ,
-/// L z* sin θ] dθ dz*.
-pub(super) fn integrate(solver: &FilmSolver, g: impl Fn(usize) -> f64) -> [f64; 4] {
+/// Integrates the film pressure (eq. 11) into [F_x, F_y, M_φx, M_φy] =
+/// −6μ(R/C)² R L ∫∫ P̂⁺ [cos θ, sin θ, L z* cos θ, L z* sin θ] dθ dz*, or, with `dp`, the
+/// exact derivative of that discrete functional along the nodal direction `dp`.
+///
+/// Axially: composite Simpson over the N_z nodes (eq. 11, as the paper). Circumferentially:
+/// the periodic trapezoid rule on the piecewise-linear interpolant of P̂ with the
+/// cavitation boundary located inside its cell (the positive part of a cell whose ends
+/// differ in sign is integrated exactly). A plain nodal Simpson rule over the truncated
+/// field would be second order for the forces but only first order for their derivatives
+/// (the derivative of the truncated field jumps at the boundary), which would spoil the
+/// dynamic coefficients; see docs/validation.md.
+pub(super) fn integrate_field(solver: &FilmSolver, p: &[f64], dp: Option<&[f64]>) -> [f64; 4] {
     let (nt, m) = (solver.nt, solver.m);
     let b = &solver.bearing;
+    let h = solver.d_theta;
     let scale = -solver.pressure_scale() * b.radius_m() * b.length_m;
     let mut acc = [0.0; 4];
-    for i in 0..nt {
-        let (mut s0, mut s1) = (0.0, 0.0);
-        for jj in 0..m {
-            let v = g(i * m + jj) * solver.w_z[jj + 1];
-            s0 += v;
-            s1 += v * solver.z_n[jj + 1];
+    for jj in 0..m {
+        let (mut fc, mut fs) = (0.0, 0.0);
+        for i in 0..nt {
+            let ip1 = if i + 1 == nt { 0 } else { i + 1 };
+            let (pa, pb) = (p[i * m + jj], p[ip1 * m + jj]);
+            let (ca, sa, cb, sb) = (
+                solver.cos_n[i],
+                solver.sin_n[i],
+                solver.cos_n[ip1],
+                solver.sin_n[ip1],
+            );
+            // (weight at end a, weight at end b) of the cell's contribution.
+            let (wa, wb) = match dp {
+                None => {
+                    if pa >= 0.0 && pb >= 0.0 {
+                        (pa, pb)
+                    } else if pa > 0.0 {
+                        (pa * pa / (pa - pb), 0.0)
+                    } else if pb > 0.0 {
+                        (0.0, pb * pb / (pb - pa))
+                    } else {
+                        (0.0, 0.0)
+                    }
+                }
+                Some(d) => {
+                    let (da, db) = (d[i * m + jj], d[ip1 * m + jj]);
+                    if pa >= 0.0 && pb >= 0.0 {
+                        (da, db)
+                    } else if pa > 0.0 {
+                        let t = pa / (pa - pb);
+                        (2.0 * t * da - t * t * (da - db), 0.0)
+                    } else if pb > 0.0 {
+                        let t = pb / (pb - pa);
+                        (0.0, 2.0 * t * db - t * t * (db - da))
+                    } else {
+                        (0.0, 0.0)
+                    }
+                }
+            };
+            fc += wa * ca + wb * cb;
+            fs += wa * sa + wb * sb;
         }
-        let w = solver.w_theta[i];
-        let (c, s) = (solver.cos_n[i], solver.sin_n[i]);
-        acc[0] += w * c * s0;
-        acc[1] += w * s * s0;
-        acc[2] += w * c * s1;
-        acc[3] += w * s * s1;
+        let w = 0.5 * h * solver.w_z[jj + 1];
+        let z = solver.z_n[jj + 1];
+        acc[0] += w * fc;
+        acc[1] += w * fs;
+        acc[2] += w * z * fc;
+        acc[3] += w * z * fs;
     }
     [
         scale * acc[0],

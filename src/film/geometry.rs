@@ -155,7 +155,7 @@ impl JournalState {
         };
         FilmMinimum {
             h_min: 1.0 - ax.hypot(ay),
-            theta_rad: ay.atan2(ax).rem_euclid(std::f64::consts::TAU),
+            theta_rad: angle_in_period(ay.atan2(ax)),
             z_star,
         }
     }
@@ -190,6 +190,16 @@ impl JournalState {
             });
         }
         Ok(min)
+    }
+}
+
+/// `a` wrapped to [0, 2π) (`rem_euclid` alone can round up to exactly 2π).
+pub(crate) fn angle_in_period(a: f64) -> f64 {
+    let t = a.rem_euclid(std::f64::consts::TAU);
+    if t >= std::f64::consts::TAU {
+        0.0
+    } else {
+        t
     }
 }
 

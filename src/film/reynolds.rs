@@ -67,8 +67,7 @@ pub struct FilmSolver {
     pub(super) z_n: Vec<f64>,
     /// z*_{j+½}, j = 0‥N_z−2.
     pub(super) z_h: Vec<f64>,
-    /// Composite Simpson weights (periodic in θ).
-    pub(super) w_theta: Vec<f64>,
+    /// Composite Simpson weights in z*.
     pub(super) w_z: Vec<f64>,
     /// θ nodes inside a groove (p = 0).
     pub(super) groove: Vec<bool>,
@@ -87,6 +86,8 @@ pub struct FilmSolver {
     pub(super) p: Vec<f64>,
     /// Tangent solution work vector (interior node order).
     pub(super) dp: Vec<f64>,
+    /// Eight right-hand sides / solutions of a multi-direction tangent solve.
+    pub(super) work8: Vec<[f64; 8]>,
     /// Cavitated nodes of the Reynolds model (held at P = 0).
     pub(super) active: Vec<bool>,
     pub(super) active_next: Vec<bool>,
@@ -119,9 +120,6 @@ impl FilmSolver {
         let sin_h = (0..nt).map(|i| theta(i as f64 + 0.5).sin()).collect();
         let z_n = (0..nz).map(|j| -0.5 + j as f64 * d_z).collect();
         let z_h = (0..nz - 1).map(|j| -0.5 + (j as f64 + 0.5) * d_z).collect();
-        let w_theta = (0..nt)
-            .map(|i| d_theta / 3.0 * if i % 2 == 0 { 2.0 } else { 4.0 })
-            .collect();
         let w_z = (0..nz)
             .map(|j| {
                 let w = if j == 0 || j == nz - 1 {
@@ -186,7 +184,6 @@ impl FilmSolver {
             sin_h,
             z_n,
             z_h,
-            w_theta,
             w_z,
             groove,
             index,
@@ -198,6 +195,7 @@ impl FilmSolver {
             work: vec![0.0; n],
             p: vec![0.0; n],
             dp: vec![0.0; n],
+            work8: vec![[0.0; 8]; n],
             active: vec![false; n],
             active_next: vec![false; n],
             factor_active: vec![false; n],

@@ -5,6 +5,7 @@
 //! film must carry (gravity on a horizontal rotor is W = [0, +m g] since y points down).
 //! Equilibrium means F_oil + W = 0, i.e. the film force is F_oil = −W.
 
+use super::coefficients::Direction;
 use super::error::FilmError;
 use super::forces::{check_omega, FilmSolution};
 use super::geometry::JournalState;
@@ -133,10 +134,11 @@ impl FilmSolver {
                 break;
             }
             // J = ∂F/∂(ξ, η) at the current (just solved) point.
-            let jx =
-                self.tangent_column(omega_rad_s, super::coefficients::Direction::Displacement(0));
-            let jy =
-                self.tangent_column(omega_rad_s, super::coefficients::Direction::Displacement(1));
+            let cols = self.tangent_columns(
+                omega_rad_s,
+                &[Direction::Displacement(0), Direction::Displacement(1)],
+            );
+            let (jx, jy) = (cols[0], cols[1]);
             let r = [
                 solution.force_n[0] + load_n[0],
                 solution.force_n[1] + load_n[1],
