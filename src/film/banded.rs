@@ -303,6 +303,7 @@ mod tests {
         }
         let r: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.5).collect();
         let expected = dense
+            .clone()
             .lu()
             .solve(&nalgebra::DVector::from_vec(r.clone()))
             .unwrap();

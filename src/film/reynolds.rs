@@ -522,6 +522,54 @@ mod tests {
     }
 
     #[test]
+    fn swift_stieber_solution_satisfies_complementarity() {
+        let b = Bearing::new(0.05, 0.04, 50e-6, 0.01)
+            .unwrap()
+            .with_grid(Grid::new(48, 11))
+            .with_cavitation(Cavitation::Reynolds)
+            .with_groove(0.3, 0.2);
+        let mut sv = FilmSolver::new(&b).unwrap();
+        let s = JournalState::from_cartesian(0.5, 0.4, 1e-4, 0.0).with_velocity(1e-3, 0.0);
+        let omega = 200.0;
+        sv.set_geometry(&s).unwrap();
+        let iterations = sv.solve_pressure(&s, omega, false).unwrap();
+        assert!(iterations > 1);
+        let (nt, m) = (sv.nt, sv.m);
+        let pmax = sv.p.iter().fold(0.0f64, |a, &v| a.max(v));
+        let (mut active, mut free) = (0, 0);
+        for i in 0..nt {
+            let ip1 = (i + 1) % nt;
+            let im1 = (i + nt - 1) % nt;
+            for jj in 0..m {
+                let node = i * m + jj;
+                if sv.groove[i] {
+                    assert_eq!(sv.p[node], 0.0);
+                    continue;
+                }
+                let [e, w, n, so] = sv.faces(i, jj);
+                let pn = if jj + 1 < m { sv.p[node + 1] } else { 0.0 };
+                let ps = if jj > 0 { sv.p[node - 1] } else { 0.0 };
+                let ap = (e + w + n + so) * sv.p[node]
+                    - e * sv.p[ip1 * m + jj]
+                    - w * sv.p[im1 * m + jj]
+                    - n * pn
+                    - so * ps;
+                let lambda = ap - sv.rhs_at(&s, omega, i, jj);
+                let scale = (e + w + n + so) * pmax;
+                assert!(sv.p[node] >= -1e-12 * pmax, "P < 0");
+                assert!(lambda >= -1e-10 * scale, "λ = {lambda} < 0");
+                assert!((sv.p[node] * lambda).abs() <= 1e-10 * pmax * scale);
+                if sv.active[node] {
+                    active += 1;
+                } else {
+                    free += 1;
+                }
+            }
+        }
+        assert!(active > 0 && free > 0);
+    }
+
+    #[test]
     fn wrap_angle_range() {
         assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
         assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
