@@ -1,9 +1,13 @@
 //! Coupled shaft–oil-film equilibrium of all journals (paper §2.4, eqs. 3–6 and 12–14).
 
 pub mod condense;
+pub mod films;
 pub mod newton;
+pub mod system;
 
 pub use condense::Condensation;
+pub use films::HydrodynamicFilms;
+pub use system::{CoupledSystem, ShaftData};
 pub use newton::{
     CondensedShaft, FilmReaction, IterationRecord, JournalFilms, NewtonOptions, NewtonOutcome,
     Relaxation,
@@ -23,9 +27,9 @@ pub enum EquilibriumError {
         /// Minimum film thickness h/C reached.
         h_min: f64,
     },
-    /// A film solve failed.
+    /// A film solve failed for another reason than contact.
     #[error("film solve: {0}")]
-    Film(String),
+    Film(#[from] crate::film::FilmError),
     /// Newton did not converge; carries the last iterate.
     #[error("not converged after {iterations} iterations (r_rel = {residual_rel:.3e}): {reason}")]
     NotConverged {
