@@ -6,6 +6,8 @@
 //!
 //! * [`film`] — oil-film geometry, the finite-length Reynolds solve, forces, moments and the
 //!   eight dynamic coefficients of one journal bearing (paper §2.3, eqs. 7–11, 16).
+//! * [`database`] — the offline load × speed coefficient database: binary format, bilinear
+//!   lookup with the fill rule, λ_RMS, shards (paper §2.4 end, §2.6 end).
 //! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
 //!   (paper §2.2, eqs. 1–2, 15).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
@@ -13,6 +15,7 @@
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
 //! α inclination azimuth, M_r flexible-deformation index.
 
+pub mod database;
 pub mod film;
 pub mod rotor;
 pub mod web;

@@ -2,6 +2,8 @@
 
 use clap::{Parser, Subcommand};
 
+mod db;
+
 #[derive(Parser)]
 #[command(
     name = "rotorlab",
@@ -17,6 +19,10 @@ struct Cli {
 enum Command {
     /// Print the version and the build's capabilities.
     Info,
+    /// Print a coefficient database's grid, converged fraction and λ_RMS with its CI.
+    DbInfo(db::DbInfoArgs),
+    /// Merge the shard files of a sharded database build.
+    MergeDb(db::MergeDbArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -27,5 +33,7 @@ pub fn run() -> i32 {
             println!("rotorlab {}", rotorlab::VERSION);
             0
         }
+        Command::DbInfo(args) => db::db_info(&args),
+        Command::MergeDb(args) => db::merge_db(&args),
     }
 }
