@@ -20,5 +20,57 @@ fn film_thickness_field(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, film_thickness_field);
+/// A synthetic 31 loads × 71 speeds × 4 bearings database (the browser-sized grid) with
+/// ~5 % unconverged states, so that decoding and the fill rule see realistic content.
+fn synthetic_database() -> rotorlab::database::Database {
+    use rotorlab::database::{BearingRecord, Database, DatabaseMeta, SplitMix64, StateRecord};
+    let loads: Vec<f64> = (0..31).map(f64::from).collect();
+    let speeds: Vec<f64> = (0..71).map(|j| 1000.0 + 100.0 * f64::from(j)).collect();
+    let names = (1..=4).map(|b| format!("J{b}")).collect();
+    let mut db = Database::new(DatabaseMeta::new(1, names), loads, speeds).unwrap();
+    let mut rng = SplitMix64::new(2024);
+    for i in 0..31 {
+        for j in 0..71 {
+            let converged = rng.next_f64() > 0.05;
+            let bearings = (0..4)
+                .map(|_| BearingRecord::from_values(std::array::from_fn(|_| rng.next_f64()), true))
+                .collect();
+            let state = StateRecord {
+                converged,
+                iterations: 9,
+                residual: 1e-9,
+                bearings,
+            };
+            db.set_state(i, j, state).unwrap();
+        }
+    }
+    db
+}
+
+fn database(c: &mut Criterion) {
+    let db = synthetic_database();
+    let bytes = db.to_bytes();
+    c.bench_function("db_decode_31x71x4", |b| {
+        b.iter(|| rotorlab::database::Database::from_bytes(black_box(&bytes)).unwrap())
+    });
+    c.bench_function("db_lookup_table_31x71x4", |b| {
+        b.iter(|| black_box(&db).lookup_table().unwrap())
+    });
+    let table = db.lookup_table().unwrap();
+    let mut rng = rotorlab::database::SplitMix64::new(7);
+    let points: Vec<(f64, f64)> = (0..10_000)
+        .map(|_| (30.0 * rng.next_f64(), 1000.0 + 7000.0 * rng.next_f64()))
+        .collect();
+    c.bench_function("db_lookup_10k", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for &(f, w) in black_box(&points) {
+                acc += table.lookup(f, w).unwrap().bearings[3].k[0][0];
+            }
+            acc
+        })
+    });
+}
+
+criterion_group!(benches, film_thickness_field, database);
 criterion_main!(benches);

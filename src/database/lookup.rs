@@ -76,25 +76,46 @@ fn bracket(axis: &[f64], x: f64) -> (usize, f64) {
     (i, t.clamp(0.0, 1.0))
 }
 
-/// Weighted combination of `n` records' scalar arrays (angles as directions).
+/// Scalars per table entry: the record's scalars, then (cos, sin) of each angle in
+/// [`ANGLE_SCALARS`] order (precomputed so that a lookup needs no sin/cos).
+const ES: usize = N_BEARING_SCALARS + 2 * ANGLE_SCALARS.len();
+const NS: usize = N_BEARING_SCALARS;
+
+/// A table entry from a record's scalars.
+fn entry(values: &[f64; NS]) -> [f64; ES] {
+    let mut e = [0.0; ES];
+    e[..NS].copy_from_slice(values);
+    for (a, &k) in ANGLE_SCALARS.iter().enumerate() {
+        e[NS + 2 * a] = values[k].cos();
+        e[NS + 2 * a + 1] = values[k].sin();
+    }
+    e
+}
+
+/// Weighted combination of table entries (`parts`: weight, entry of length [`ES`]) into `out`:
+/// linear for every scalar, as directions for the angles, atan2(Σ w sin θ, Σ w cos θ).
+/// `out` has length [`NS`] (scalars only) or [`ES`] (a new table entry).
 fn combine(parts: &[(f64, &[f64])], out: &mut [f64]) {
     if let [(_, only)] = parts {
-        out.copy_from_slice(only);
+        out.copy_from_slice(&only[..out.len()]);
         return;
     }
-    for (k, o) in out.iter_mut().enumerate() {
-        if ANGLE_SCALARS.contains(&k) {
-            let (s, c) = parts.iter().fold((0.0, 0.0), |(s, c), (w, v)| {
-                (s + w * v[k].sin(), c + w * v[k].cos())
-            });
-            *o = s.atan2(c);
-        } else {
-            *o = parts.iter().map(|(w, v)| w * v[k]).sum();
+    for (k, o) in out.iter_mut().enumerate().take(NS) {
+        *o = parts.iter().map(|(w, v)| w * v[k]).sum();
+    }
+    for (a, &k) in ANGLE_SCALARS.iter().enumerate() {
+        let (c, s) = parts.iter().fold((0.0, 0.0), |(c, s), (w, v)| {
+            (c + w * v[NS + 2 * a], s + w * v[NS + 2 * a + 1])
+        });
+        out[k] = s.atan2(c);
+        if out.len() == ES {
+            let r = c.hypot(s);
+            let (cn, sn) = if r > 0.0 { (c / r, s / r) } else { (1.0, 0.0) };
+            out[NS + 2 * a] = cn;
+            out[NS + 2 * a + 1] = sn;
         }
     }
 }
-
-const NS: usize = N_BEARING_SCALARS;
 
 impl LookupTable {
     /// Builds the table from a full database, applying the fill rule (module docs).
@@ -109,12 +130,12 @@ impl LookupTable {
         }
         let (nl, nsp, nb) = (db.n_loads(), db.n_speeds(), db.n_bearings());
         let states: &[StateRecord] = db.states_slice();
-        let mut values = vec![0.0; nl * nsp * nb * NS];
+        let mut values = vec![0.0; nl * nsp * nb * ES];
         let mut valid = vec![false; nl * nsp * nb];
         for (cell, s) in states.iter().enumerate() {
             for (b, r) in s.bearings.iter().enumerate() {
                 valid[cell * nb + b] = s.is_valid(b);
-                values[(cell * nb + b) * NS..][..NS].copy_from_slice(&r.values());
+                values[(cell * nb + b) * ES..][..ES].copy_from_slice(&entry(&r.values()));
             }
         }
         let mut table = LookupTable {
@@ -141,7 +162,7 @@ impl LookupTable {
         let full_col: Vec<bool> = (0..nsp)
             .map(|j| (0..nl).any(|i| self.valid[self.at(i, j, b)]))
             .collect();
-        let mut buf = [0.0; NS];
+        let mut buf = [0.0; ES];
         // Step 1: along the load axis, per speed column.
         for j in (0..nsp).filter(|&j| full_col[j]) {
             let valid_i: Vec<usize> = (0..nl).filter(|&i| self.valid[self.at(i, j, b)]).collect();
@@ -153,8 +174,8 @@ impl LookupTable {
                 let lo = k.checked_sub(1).map(|k| valid_i[k]);
                 let hi = valid_i.get(k).copied();
                 self.fill_from(Axis::Load, i, lo, hi, |a| self.at(a, j, b), &mut buf);
-                let dst = self.at(i, j, b) * NS;
-                self.values[dst..dst + NS].copy_from_slice(&buf);
+                let dst = self.at(i, j, b) * ES;
+                self.values[dst..dst + ES].copy_from_slice(&buf);
             }
         }
         // Step 2: along the speed axis, per load row, from the columns step 1 filled.
@@ -171,29 +192,29 @@ impl LookupTable {
             let hi = full_cols.get(k).copied();
             for i in 0..nl {
                 self.fill_from(Axis::Speed, j, lo, hi, |c| self.at(i, c, b), &mut buf);
-                let dst = self.at(i, j, b) * NS;
-                self.values[dst..dst + NS].copy_from_slice(&buf);
+                let dst = self.at(i, j, b) * ES;
+                self.values[dst..dst + ES].copy_from_slice(&buf);
             }
         }
         Ok(())
     }
 
     /// One 1-D fill at position `p` of `axis` from neighbours `lo` < p < `hi` (at least one
-    /// present) along `axis`; `entry` maps an axis position to an entry index.
+    /// present) along `axis`; `index_of` maps an axis position to an entry index.
     fn fill_from(
         &self,
         axis: Axis,
         p: usize,
         lo: Option<usize>,
         hi: Option<usize>,
-        entry: impl Fn(usize) -> usize,
-        out: &mut [f64; NS],
+        index_of: impl Fn(usize) -> usize,
+        out: &mut [f64; ES],
     ) {
         let axis = match axis {
             Axis::Load => &self.loads,
             Axis::Speed => &self.speeds,
         };
-        let v = |a: usize| &self.values[entry(a) * NS..][..NS];
+        let v = |a: usize| &self.values[index_of(a) * ES..][..ES];
         match (lo, hi) {
             (Some(lo), Some(hi)) => {
                 let t = (axis[p] - axis[lo]) / (axis[hi] - axis[lo]);
@@ -230,7 +251,7 @@ impl LookupTable {
         }
         let e = self.at(i_load, i_speed, b);
         let mut v = [0.0; NS];
-        v.copy_from_slice(&self.values[e * NS..][..NS]);
+        v.copy_from_slice(&self.values[e * ES..][..NS]);
         Some(BearingRecord::from_values(v, self.valid[e]))
     }
 
@@ -292,16 +313,17 @@ impl LookupTable {
         let mut any_unconverged = false;
         let bearings = (0..self.bearing_names.len())
             .map(|b| {
-                let parts: Vec<(f64, &[f64])> = corners
-                    .iter()
-                    .map(|&(ci, cj, w)| (w, &self.values[self.at(ci, cj, b) * NS..][..NS]))
-                    .collect();
+                let mut parts: [(f64, &[f64]); 4] = [(0.0, &[]); 4];
+                for (p, &(ci, cj, w)) in parts.iter_mut().zip(corners) {
+                    *p = (w, &self.values[self.at(ci, cj, b) * ES..][..ES]);
+                }
+                let parts = &parts[..corners.len()];
                 let ok = corners
                     .iter()
                     .all(|&(ci, cj, _)| self.valid[self.at(ci, cj, b)]);
                 any_unconverged |= !ok;
                 let mut v = [0.0; NS];
-                combine(&parts, &mut v);
+                combine(parts, &mut v);
                 BearingRecord::from_values(v, ok)
             })
             .collect();
@@ -340,11 +362,19 @@ mod tests {
         c[9] = -pi + 0.1;
         b[0] = 2.0;
         c[0] = 4.0;
+        let (ea, eb, ec) = (entry(&a), entry(&b), entry(&c));
         let mut out = [0.0; NS];
-        combine(&[(0.5, &b), (0.5, &c)], &mut out);
+        combine(&[(0.5, &eb), (0.5, &ec)], &mut out);
         assert!((out[9].abs() - pi).abs() < 1e-12, "{}", out[9]);
         assert_eq!(out[0], 3.0);
-        combine(&[(1.0, &a)], &mut out);
+        // A new entry carries its own unit direction.
+        let mut e = [0.0; ES];
+        combine(&[(0.25, &eb), (0.75, &ec)], &mut e);
+        let want = entry(&std::array::from_fn(|k| e[k]));
+        for k in NS..ES {
+            assert!((e[k] - want[k]).abs() < 1e-15);
+        }
+        combine(&[(1.0, &ea)], &mut out);
         assert_eq!(out, a);
     }
 }
