@@ -93,6 +93,16 @@ fn bilinear_value(k: usize, b: usize, f: f64, w: f64) -> f64 {
     c[0] + c[1] * f + c[2] * w + c[3] * f * w
 }
 
+/// Rounding tolerance for reproducing `bilinear_value(k, b, ·, ·)` on the grid: 64 ulp of the
+/// largest |term| over the axes' range (values are sums of four terms, interpolation combines
+/// four such corner values with weights summing to 1; a few ulp of the term scale is the
+/// expected error, 64 leaves margin yet is ~10^10 below any interpolation mistake).
+fn rounding_tol(k: usize, b: usize) -> f64 {
+    let c = coeff(k, b);
+    let scale = c[0].abs() + 30.0 * c[1].abs() + 8000.0 * c[2].abs() + 240_000.0 * c[3].abs();
+    64.0 * f64::EPSILON * scale
+}
+
 fn bilinear_db(nl: usize, ns: usize, nb: usize) -> Database {
     let (loads, speeds) = axes(nl, ns);
     let mut db = Database::new(meta(nb), loads.clone(), speeds.clone()).unwrap();
@@ -241,15 +251,21 @@ fn header_follows_the_documented_layout() {
 
 #[test]
 fn shipped_grid_size_fits_the_budget() {
-    // 31 loads × 71 speeds × 4 bearings in f64: ≈ 1.16 MB of the 3 MB budget.
-    let bytes = random_db(31, 71, 4, 5).to_bytes();
+    // 31 loads × 71 speeds × 4 bearings in f64, sized by the formula of
+    // docs/database-format.md: align8(76 + description + Σ(1 + name) + 8 (N_F + N_Ω)
+    // + field table) + N_cells (8 + 4 + 1) + N_cells N_b (16 · 8 + 1) + 4.
+    let db = random_db(31, 71, 4, 5);
+    let bytes = db.to_bytes();
+    let table: usize = db
+        .field_table()
+        .iter()
+        .map(|f| 2 + f.name.len() + f.unit.len() + 2 + 8 + 4)
+        .sum();
+    assert_eq!(table, 477);
+    let header = 76 + db.meta().description.len() + 4 * 3 + 8 * (31 + 71) + table;
     let payload = 2201 * (8 + 4 + 1) + 8804 * (16 * 8 + 1);
-    assert!(
-        bytes.len() > payload && bytes.len() < payload + 2048,
-        "{}",
-        bytes.len()
-    );
-    assert!(bytes.len() < 3_000_000);
+    assert_eq!(bytes.len(), header.div_ceil(8) * 8 + payload + 4);
+    assert!(bytes.len() < 1_170_000);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -583,8 +599,8 @@ fn interpolation_is_linear_along_edges_and_reproduces_bilinear_data() {
     let db = bilinear_db(5, 6, 2);
     let table = db.lookup_table().unwrap();
     let (loads, speeds) = (db.loads(), db.speeds());
-    // Bilinear interpolation reproduces a bilinear function anywhere (to rounding, 1e-12
-    // relative to the values' O(10²) size), in particular linearly along each grid line.
+    // Bilinear interpolation reproduces a bilinear function anywhere (to rounding), in
+    // particular linearly along each grid line.
     let mut rng = SplitMix64::new(3);
     let mut points: Vec<(f64, f64)> = Vec::new();
     for _ in 0..200 {
@@ -608,7 +624,7 @@ fn interpolation_is_linear_along_edges_and_reproduces_bilinear_data() {
             for k in (0..N_BEARING_SCALARS).filter(|k| !ANGLES.contains(k)) {
                 let want = bilinear_value(k, b, f, w);
                 assert!(
-                    (v[k] - want).abs() <= 1e-12 * want.abs().max(1.0),
+                    (v[k] - want).abs() <= rounding_tol(k, b),
                     "{} at ({f}, {w}): {} vs {want}",
                     BEARING_SCALARS[k].0,
                     v[k]
@@ -625,7 +641,7 @@ fn interpolation_is_linear_along_edges_and_reproduces_bilinear_data() {
             .k[0][1]
     };
     let (a, m, c) = (at(0.0), at(0.5), at(1.0));
-    assert!((m - 0.5 * (a + c)).abs() <= 1e-12 * m.abs());
+    assert!((m - 0.5 * (a + c)).abs() <= rounding_tol(1, 1));
 }
 
 #[test]
@@ -726,7 +742,7 @@ fn fill_rule_interpolates_along_load_then_speed() {
     for i in [2, 3] {
         let n = node(i, 1, 0);
         assert!(!n.converged);
-        assert!((n.values()[k] - exact(i, 1, 0)).abs() < 1e-12 * exact(i, 1, 0).abs());
+        assert!((n.values()[k] - exact(i, 1, 0)).abs() <= rounding_tol(k, 0));
     }
     // End gap: constant, copied from load 3 at speed 3.
     for i in [4, 5] {
@@ -739,7 +755,7 @@ fn fill_rule_interpolates_along_load_then_speed() {
     }
     // Bearing-only failure: bearing 1 filled, bearing 0 untouched and still valid.
     assert!(!node(1, 0, 1).converged && node(1, 0, 0).converged);
-    assert!((node(1, 0, 1).values()[k] - exact(1, 0, 1)).abs() < 1e-12 * exact(1, 0, 1).abs());
+    assert!((node(1, 0, 1).values()[k] - exact(1, 0, 1)).abs() <= rounding_tol(k, 1));
     // The filled values are finite although the records hold NaN.
     for i in 0..nl {
         for j in 0..ns {
@@ -778,7 +794,7 @@ fn fill_between_columns_is_linear_in_speed() {
     for (i, &fi) in f.iter().enumerate() {
         let v = table.node(i, 2, 0).unwrap().values()[5];
         let want = bilinear_value(5, 0, fi, w[2]);
-        assert!((v - want).abs() < 1e-12 * want.abs());
+        assert!((v - want).abs() <= rounding_tol(5, 0));
     }
 }
 
