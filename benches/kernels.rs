@@ -72,5 +72,51 @@ fn database(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, film_thickness_field, database);
+/// The default rig (112 DOF) with its four journals replaced by isotropic 3e6 N/m springs
+/// (damping 300 N s/m), at 3000 rpm.
+fn rotor_rig() -> (
+    rotorlab::rotor::Assembly,
+    Vec<rotorlab::rotor::SupportCoefficients>,
+) {
+    use rotorlab::rotor::{Assembly, RotorModel, SupportCoefficients};
+    let asm = Assembly::new(&RotorModel::default_rig()).expect("default rig assembles");
+    let extra = asm
+        .journals
+        .iter()
+        .map(|j| SupportCoefficients::isotropic(j.node, 3e6, 300.0))
+        .collect();
+    (asm, extra)
+}
+
+fn rotor_kernels(c: &mut Criterion) {
+    use rotorlab::rotor::{modal_analysis, quadratic_eigen, Assembly, ModalMethod, RotorModel};
+    let model = RotorModel::default_rig();
+    c.bench_function("rotor_parse_default_rig", |b| {
+        b.iter(|| RotorModel::from_toml_str(black_box(rotorlab::rotor::DEFAULT_RIG_TOML)))
+    });
+    c.bench_function("rotor_assembly_112dof", |b| {
+        b.iter(|| Assembly::new(black_box(&model)))
+    });
+    let (asm, extra) = rotor_rig();
+    let speed = 3000.0 * std::f64::consts::PI / 30.0;
+    c.bench_function("rotor_modal_full_112dof", |b| {
+        b.iter(|| modal_analysis(&asm, black_box(speed), &extra, ModalMethod::Full))
+    });
+    c.bench_function("rotor_modal_reduced30_112dof", |b| {
+        b.iter(|| {
+            modal_analysis(
+                &asm,
+                black_box(speed),
+                &extra,
+                ModalMethod::Reduced { n_basis: 30 },
+            )
+        })
+    });
+    let (k, cm) = asm.system_matrices(speed, &extra).expect("matrices");
+    c.bench_function("rotor_eigenvalues_only_112dof", |b| {
+        b.iter(|| quadratic_eigen(&asm.m, black_box(&cm), &k, false))
+    });
+}
+
+criterion_group!(benches, film_thickness_field, database, rotor_kernels);
 criterion_main!(benches);
