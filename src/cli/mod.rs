@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod db;
+mod modal;
 
 #[derive(Parser)]
 #[command(
@@ -23,6 +24,8 @@ enum Command {
     DbInfo(db::DbInfoArgs),
     /// Merge the shard files of a sharded database build.
     MergeDb(db::MergeDbArgs),
+    /// Modal analysis at one speed with linear supports (docs/cli.md).
+    Modal(modal::ModalArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -35,5 +38,6 @@ pub fn run() -> i32 {
         }
         Command::DbInfo(args) => db::db_info(&args),
         Command::MergeDb(args) => db::merge_db(&args),
+        Command::Modal(args) => modal::run(args),
     }
 }
