@@ -615,11 +615,24 @@ impl Ctx<'_> {
         message: impl Into<String>,
     ) -> ModelError {
         let (line, column) = line_col(self.src, span.start);
+        let message = message.into();
+        let mut key = key.into();
+        // A missing field is named in the key too: `disks[0]` + "missing field `mass`" →
+        // `disks[0].mass` (the line is that of its table).
+        if let Some(rest) = message.strip_prefix("missing field `") {
+            if let Some(field) = rest.split('`').next() {
+                key = if key.is_empty() {
+                    field.to_string()
+                } else {
+                    format!("{key}.{field}")
+                };
+            }
+        }
         ModelError {
-            key: key.into(),
+            key,
             line: Some(line),
             column: Some(column),
-            message: message.into(),
+            message,
         }
     }
 
@@ -1508,6 +1521,69 @@ grooves = [[90.0, 20.0]]
         let m = RotorModel::default_rig();
         assert_eq!(m.disks.len(), 3);
         assert_eq!(m.journals().len(), 4);
+    }
+
+    #[test]
+    fn disk_from_geometry_and_damping_variants() {
+        let src = SMALL.replace(
+            "mass = 1.0\npolar_inertia = 1e-3\ndiametral_inertia = 6e-4\n",
+            "od = 0.1\nid = 0.02\nwidth = 0.02\nmaterial = \"steel\"\n",
+        ) + "[damping]\nloss_factor = 0.002\nreference_hz = 50.0\n";
+        let m = RotorModel::from_toml_str(&src).unwrap();
+        let d = &m.disks[0];
+        let mass = 7810.0 * std::f64::consts::PI * (0.01 - 0.0004) * 0.02 / 4.0;
+        assert!((d.mass - mass).abs() < 1e-12 * mass);
+        assert!((d.polar_inertia - mass * 0.0104 / 8.0).abs() < 1e-12 * d.polar_inertia);
+        assert!(
+            (d.diametral_inertia - mass * (0.0104 / 16.0 + 0.0004 / 12.0)).abs()
+                < 1e-12 * d.diametral_inertia
+        );
+        assert_eq!(
+            m.damping,
+            StructuralDamping::LossFactor {
+                eta: 0.002,
+                reference_hz: 50.0
+            }
+        );
+        let both = SMALL.to_string() + "[damping]\nbeta_k = 1e-5\nloss_factor = 0.002\n";
+        let e = RotorModel::from_toml_str(&both).unwrap_err();
+        assert_eq!(e.key, "damping.loss_factor");
+    }
+
+    #[test]
+    fn stations_become_segments() {
+        let src = r#"
+[materials.steel]
+E = 211e9
+G = 81e9
+rho = 7810
+[[shaft.stations]]
+z = 0.0
+od = 0.02
+material = "steel"
+n = 2
+[[shaft.stations]]
+z = 0.1
+od = 0.01
+id = 0.004
+material = "steel"
+[[shaft.stations]]
+z = 0.3
+"#;
+        let m = RotorModel::from_toml_str(src).unwrap();
+        assert_eq!(m.segments.len(), 2);
+        assert!((m.segments[1].length - 0.2).abs() < 1e-15);
+        assert_eq!(m.node_z().len(), 4);
+        assert!((m.materials[0].g - 81e9).abs() < 1.0);
+        let bad = src.replace("z = 0.3", "z = 0.3\nod = 0.01");
+        let e = RotorModel::from_toml_str(&bad).unwrap_err();
+        assert_eq!(e.key, "shaft.stations[2].od");
+        let bad = src.replace("z = 0.3", "z = 0.05");
+        let e = RotorModel::from_toml_str(&bad).unwrap_err();
+        assert_eq!(e.key, "shaft.stations[2].z");
+        let bad = src.replace("id = 0.004", "id = 0.02");
+        let e = RotorModel::from_toml_str(&bad).unwrap_err();
+        assert_eq!((e.key.as_str(), e.line), ("shaft.stations[1].id", Some(14)));
     }
 
     #[test]
