@@ -112,6 +112,20 @@ fn rotor_kernels(c: &mut Criterion) {
             )
         })
     });
+    c.bench_function("rotor_modal_reduced20_112dof", |b| {
+        b.iter(|| {
+            modal_analysis(
+                &asm,
+                black_box(speed),
+                &extra,
+                ModalMethod::Reduced { n_basis: 20 },
+            )
+        })
+    });
+    let masters = asm.journal_dofs();
+    c.bench_function("rotor_condense_journals_112dof", |b| {
+        b.iter(|| asm.condense(black_box(&asm.k_s), &masters))
+    });
     let (k, cm) = asm.system_matrices(speed, &extra).expect("matrices");
     c.bench_function("rotor_eigenvalues_only_112dof", |b| {
         b.iter(|| quadratic_eigen(&asm.m, black_box(&cm), &k, false))

@@ -223,7 +223,7 @@ fn simply_supported_timoshenko_beam_spinning_splits_forward_and_backward() {
         let split = exact_f - exact_b;
         assert!(split > 0.01 * exact_f, "mode {n}: split {split}");
         assert!(
-            ((f - b) / split - 1.0).abs() < 0.02,
+            ((f - b) / split - 1.0).abs() < 5e-3,
             "mode {n}: split {} vs {split}",
             f - b
         );
@@ -376,7 +376,8 @@ fn overhung_disk_on_massless_cantilever_with_gyroscopics() {
     for j in 0..2 {
         let exact = root_near(|w| char_eq(0.0, w), all[2 * j]);
         assert!(
-            (all[2 * j] / exact - 1.0).abs() < 1e-9 && (all[2 * j + 1] / exact - 1.0).abs() < 1e-9
+            (all[2 * j] / exact - 1.0).abs() < 1e-12
+                && (all[2 * j + 1] / exact - 1.0).abs() < 1e-12
         );
     }
     let mut previous = (vec![all[0], all[2]], vec![all[0], all[2]]);
@@ -387,12 +388,12 @@ fn overhung_disk_on_massless_cantilever_with_gyroscopics() {
             let ef = root_near(|w| char_eq(spin, w), fw[j]);
             let eb = root_near(|w| char_eq(spin, -w), bw[j]);
             assert!(
-                (fw[j] / ef - 1.0).abs() < 1e-9,
+                (fw[j] / ef - 1.0).abs() < 1e-12,
                 "FW{j} at Ω={spin}: {} vs {ef}",
                 fw[j]
             );
             assert!(
-                (bw[j] / eb - 1.0).abs() < 1e-9,
+                (bw[j] / eb - 1.0).abs() < 1e-12,
                 "BW{j} at Ω={spin}: {} vs {eb}",
                 bw[j]
             );
@@ -466,7 +467,7 @@ fn spinning_free_rotor_keeps_three_zero_modes_and_nutates_forward() {
     let nut = spin * (d * d / 8.0) / (l * l / 12.0 + d * d / 16.0);
     let m = &r.modes[3];
     let w = m.frequency_hz * 2.0 * std::f64::consts::PI;
-    assert!((w / nut - 1.0).abs() < 1e-4, "nutation {w} vs {nut}");
+    assert!((w / nut - 1.0).abs() < 3e-5, "nutation {w} vs {nut}");
     assert_eq!(m.whirl, Whirl::Forward);
 }
 
@@ -478,32 +479,36 @@ fn spinning_free_rotor_keeps_three_zero_modes_and_nutates_forward() {
 fn reduced_modal_analysis_matches_the_full_solve_on_the_default_rig() {
     let asm = Assembly::new(&RotorModel::default_rig()).unwrap();
     let speed = 3000.0 * std::f64::consts::PI / 30.0;
-    // (stiffness N/m, damping N s/m, frequency tolerance): light and heavy support damping.
-    for (kj, cj, tol_f) in [(3e6, 300.0, 1e-5), (3e6, 3000.0, 1e-4)] {
+    // Light and heavy support damping (N s/m); basis sizes 30 and 20 with their
+    // tolerances on |Δλ|/|λ|, |Δζ| and 1 − cMAC (about 5× the measured worst case).
+    for cj in [300.0, 3000.0] {
         let extra: Vec<_> = asm
             .journals
             .iter()
-            .map(|j| SupportCoefficients::isotropic(j.node, kj, cj))
+            .map(|j| SupportCoefficients::isotropic(j.node, 3e6, cj))
             .collect();
         let full = modal_analysis(&asm, speed, &extra, ModalMethod::Full).unwrap();
-        let red =
-            modal_analysis(&asm, speed, &extra, ModalMethod::Reduced { n_basis: 30 }).unwrap();
-        for (a, b) in full.modes.iter().zip(&red.modes).take(8) {
-            assert!(
-                (a.frequency_hz / b.frequency_hz - 1.0).abs() < tol_f,
-                "c={cj}: {} vs {} Hz",
-                a.frequency_hz,
-                b.frequency_hz
-            );
-            assert!(
-                (a.damping_ratio - b.damping_ratio).abs() < 1e-5,
-                "c={cj}: ζ {} vs {}",
-                a.damping_ratio,
-                b.damping_ratio
-            );
-            assert_eq!(a.whirl, b.whirl);
-            let c = cmac(&a.shape, &b.shape, &asm.m).unwrap();
-            assert!(c > 1.0 - 1e-6, "c={cj}: cMAC {c}");
+        for (n_basis, tol_l, tol_z, tol_c) in [(30, 1e-5, 3e-6, 1e-6), (20, 3e-4, 6e-5, 3e-5)] {
+            let red =
+                modal_analysis(&asm, speed, &extra, ModalMethod::Reduced { n_basis }).unwrap();
+            for (a, b) in full.modes.iter().zip(&red.modes).take(8) {
+                let dl = (a.eigenvalue - b.eigenvalue).norm() / a.eigenvalue.norm();
+                assert!(
+                    dl < tol_l,
+                    "c={cj}, n_b={n_basis}: λ {} vs {}",
+                    a.eigenvalue,
+                    b.eigenvalue
+                );
+                assert!(
+                    (a.damping_ratio - b.damping_ratio).abs() < tol_z,
+                    "c={cj}: ζ {} vs {}",
+                    a.damping_ratio,
+                    b.damping_ratio
+                );
+                assert_eq!(a.whirl, b.whirl);
+                let c = cmac(&a.shape, &b.shape, &asm.m).unwrap();
+                assert!(c > 1.0 - tol_c, "c={cj}, n_b={n_basis}: cMAC {c}");
+            }
         }
         // Distinct modes are (nearly) M-orthogonal: small cMAC between modes 1 and 3.
         let c13 = cmac(&full.modes[0].shape, &full.modes[2].shape, &asm.m).unwrap();
@@ -535,6 +540,24 @@ kyy = 1e6
 
 fn error_of(src: &str) -> rotorlab::rotor::ModelError {
     RotorModel::from_toml_str(src).expect_err("must be rejected")
+}
+
+#[test]
+fn model_format_example_parses() {
+    let doc = include_str!("../docs/model-format.md");
+    let start = doc.find("```toml\n").expect("example block") + 8;
+    let end = start + doc[start..].find("```").expect("end of block");
+    let model = RotorModel::from_toml_str(&doc[start..end]).unwrap();
+    assert_eq!(
+        (model.disks.len(), model.supports.len(), model.n_nodes()),
+        (2, 2, 13)
+    );
+    assert_eq!(model.journals().len(), 1);
+    let asm = Assembly::new(&model).unwrap();
+    assert_eq!(asm.journals[0].node, 10);
+    // Impeller from geometry: ρ π (od² − id²) w / 4.
+    let m = 2700.0 * std::f64::consts::PI * (0.04 - 0.0009) * 0.02 / 4.0;
+    assert!((model.disks[0].mass - m).abs() < 1e-12 * m);
 }
 
 #[test]
