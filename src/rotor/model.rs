@@ -248,8 +248,7 @@ impl RotorModel {
         self.segments.iter().map(|s| s.length).sum()
     }
 
-    /// The shaft elements with the index of their left node (element e joins nodes e and
-    /// e + 1).
+    /// The shaft elements from left to right (element e joins nodes e and e + 1).
     pub fn elements(&self) -> Vec<TimoshenkoElement> {
         let mut out = Vec::with_capacity(self.n_nodes() - 1);
         for s in &self.segments {
