@@ -2,6 +2,9 @@
 
 use clap::{Parser, Subcommand};
 
+mod db;
+mod modal;
+
 #[derive(Parser)]
 #[command(
     name = "rotorlab",
@@ -17,6 +20,12 @@ struct Cli {
 enum Command {
     /// Print the version and the build's capabilities.
     Info,
+    /// Print a coefficient database's grid, converged fraction and λ_RMS with its CI.
+    DbInfo(db::DbInfoArgs),
+    /// Merge the shard files of a sharded database build.
+    MergeDb(db::MergeDbArgs),
+    /// Modal analysis at one speed with linear supports (docs/cli.md).
+    Modal(modal::ModalArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -27,5 +36,8 @@ pub fn run() -> i32 {
             println!("rotorlab {}", rotorlab::VERSION);
             0
         }
+        Command::DbInfo(args) => db::db_info(&args),
+        Command::MergeDb(args) => db::merge_db(&args),
+        Command::Modal(args) => modal::run(args),
     }
 }
