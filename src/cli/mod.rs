@@ -2,6 +2,8 @@
 
 use clap::{Parser, Subcommand};
 
+mod bearing;
+
 #[derive(Parser)]
 #[command(
     name = "rotorlab",
@@ -17,6 +19,8 @@ struct Cli {
 enum Command {
     /// Print the version and the build's capabilities.
     Info,
+    /// One journal bearing: film force, moments, p_max, h_min and the 8 coefficients.
+    Bearing(bearing::BearingArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -27,5 +31,6 @@ pub fn run() -> i32 {
             println!("rotorlab {}", rotorlab::VERSION);
             0
         }
+        Command::Bearing(args) => bearing::run(&args),
     }
 }

@@ -1,12 +1,23 @@
 //! Banded Cholesky factorisation A = L Lᵀ of a symmetric positive definite matrix, stored
 //! as its lower band column by column (allocation-free after construction).
 //!
-//! Storage: column k occupies `data[k (b+1) .. (k+1)(b+1)]`, entry `d` of it is A[k+d, k]
-//! (and, after [`BandCholesky::factor`], L[k+d, k]). The right-looking update of column
-//! k+d by column k is then a contiguous axpy, which the compiler vectorises.
+//! Storage: column k occupies `data[k s .. (k+1) s]` with stride s = b + 4; entry `d ≤ b`
+//! of it is A[k+d, k] (and, after [`BandCholesky::factor`], L[k+d, k]); entries b+1‥b+3
+//! are zero padding. The right-looking update of column k+d by column k is then a
+//! contiguous axpy, and the padding lets every axpy run over whole groups of four (no
+//! scalar remainder loops: at these bandwidths the remainders cost more than the FMAs).
 //! Cost: n b² / 2 multiply–adds per factorisation, 2 n b per solve.
 
 use super::error::FilmError;
+
+/// Column stride minus the half-bandwidth: one diagonal entry plus three zeros of padding.
+const PAD: usize = 4;
+
+/// `v` rounded up to a multiple of four.
+#[inline(always)]
+fn up4(v: usize) -> usize {
+    (v + 3) & !3
+}
 
 /// A symmetric positive definite band matrix of order `n` and half-bandwidth `b`,
 /// and (after `factor`) its Cholesky factor in place.
@@ -27,7 +38,7 @@ impl BandCholesky {
         Self {
             n,
             b,
-            data: vec![0.0; n * (b + 1)],
+            data: vec![0.0; n * (b + PAD)],
             inv_diag: vec![0.0; n],
             fma: detect_fma(),
         }
@@ -46,7 +57,7 @@ impl BandCholesky {
     /// Adds `value` to A[i, i].
     #[inline]
     pub(crate) fn add_diagonal(&mut self, i: usize, value: f64) {
-        self.data[i * (self.b + 1)] += value;
+        self.data[i * (self.b + PAD)] += value;
     }
 
     /// Adds `value` to the symmetric pair A[i, j] = A[j, i] (i ≠ j, |i − j| ≤ b).
@@ -54,7 +65,7 @@ impl BandCholesky {
     pub(crate) fn add_off_diagonal(&mut self, i: usize, j: usize, value: f64) {
         let (row, col) = if i > j { (i, j) } else { (j, i) };
         debug_assert!(row - col <= self.b);
-        self.data[col * (self.b + 1) + (row - col)] += value;
+        self.data[col * (self.b + PAD) + (row - col)] += value;
     }
 
     /// In-place Cholesky factorisation. A non-positive or non-finite pivot is an error.
@@ -67,8 +78,16 @@ impl BandCholesky {
         factor_kernel::<false>(self.n, self.b, &mut self.data, &mut self.inv_diag)
     }
 
-    /// Solves A x = r in place (`x` holds r on entry), using the factor.
+    /// Length of the work vector [`BandCholesky::solve_in_place`] needs: n + b + 4
+    /// (the entries after n must be zero).
+    pub(crate) fn padded_len(&self) -> usize {
+        self.n + self.b + PAD
+    }
+
+    /// Solves A x = r in place: `x[..n]` holds r on entry and the solution on exit;
+    /// `x` has [`BandCholesky::padded_len`] entries, those after n zero (kept zero).
     pub(crate) fn solve_in_place(&self, x: &mut [f64]) {
+        assert!(x.len() >= self.padded_len());
         #[cfg(target_arch = "x86_64")]
         if self.fma {
             // SAFETY: `fma` is set only when the CPU reports AVX2 and FMA.
@@ -130,40 +149,81 @@ unsafe fn solve_multi_avx2<const R: usize>(
     solve_multi_kernel::<R, true>(n, b, data, inv_diag, x)
 }
 
-/// dst −= v · src (fused multiply–add when `FMA`).
+/// dst −= v · src over whole groups of four (both slices the same length, a multiple of
+/// four); AVX2 + FMA intrinsics when `FMA`.
 #[inline(always)]
 fn axpy<const FMA: bool>(dst: &mut [f64], src: &[f64], v: f64) {
+    #[cfg(target_arch = "x86_64")]
     if FMA {
-        for (x, y) in dst.iter_mut().zip(src) {
-            *x = (-v).mul_add(*y, *x);
-        }
-    } else {
-        for (x, y) in dst.iter_mut().zip(src) {
-            *x -= v * y;
+        // SAFETY: the FMA kernels are entered only after AVX2 and FMA were detected.
+        unsafe { axpy_avx2(dst, src, v) };
+        return;
+    }
+    for (x, y) in dst.chunks_exact_mut(4).zip(src.chunks_exact(4)) {
+        for l in 0..4 {
+            x[l] -= v * y[l];
         }
     }
 }
 
-/// Σ a_i b_i with four independent partial sums (vectorisable).
+/// Σ a_i b_i over whole groups of four, with four partial sums.
 #[inline(always)]
 fn dot<const FMA: bool>(a: &[f64], b: &[f64]) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if FMA {
+        // SAFETY: the FMA kernels are entered only after AVX2 and FMA were detected.
+        return unsafe { dot_avx2(a, b) };
+    }
     let mut acc = [0.0f64; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
+    for (x, y) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
         for l in 0..4 {
-            acc[l] = if FMA {
-                x[l].mul_add(y[l], acc[l])
-            } else {
-                acc[l] + x[l] * y[l]
-            };
+            acc[l] += x[l] * y[l];
         }
     }
-    let mut sum = (acc[0] + acc[2]) + (acc[1] + acc[3]);
-    for (x, y) in ra.iter().zip(rb) {
-        sum += x * y;
+    (acc[0] + acc[2]) + (acc[1] + acc[3])
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn axpy_avx2(dst: &mut [f64], src: &[f64], v: f64) {
+    use std::arch::x86_64::{_mm256_fnmadd_pd, _mm256_loadu_pd, _mm256_set1_pd, _mm256_storeu_pd};
+    let n = dst.len().min(src.len()) & !3;
+    let vv = _mm256_set1_pd(v);
+    let (d, s) = (dst.as_mut_ptr(), src.as_ptr());
+    let mut i = 0;
+    while i < n {
+        // SAFETY: i + 4 ≤ n ≤ both lengths.
+        unsafe {
+            let x = _mm256_loadu_pd(d.add(i));
+            let y = _mm256_loadu_pd(s.add(i));
+            _mm256_storeu_pd(d.add(i), _mm256_fnmadd_pd(vv, y, x));
+        }
+        i += 4;
     }
-    sum
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
+    use std::arch::x86_64::{
+        _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_fmadd_pd, _mm256_loadu_pd,
+        _mm256_setzero_pd, _mm_add_pd, _mm_cvtsd_f64, _mm_unpackhi_pd,
+    };
+    let n = a.len().min(b.len()) & !3;
+    let (pa, pb) = (a.as_ptr(), b.as_ptr());
+    let mut acc = _mm256_setzero_pd();
+    let mut i = 0;
+    while i < n {
+        // SAFETY: i + 4 ≤ n ≤ both lengths.
+        unsafe {
+            acc = _mm256_fmadd_pd(_mm256_loadu_pd(pa.add(i)), _mm256_loadu_pd(pb.add(i)), acc);
+        }
+        i += 4;
+    }
+    let pair = _mm_add_pd(_mm256_castpd256_pd128(acc), _mm256_extractf128_pd(acc, 1));
+    _mm_cvtsd_f64(_mm_add_pd(pair, _mm_unpackhi_pd(pair, pair)))
 }
 
 #[inline(always)]
@@ -173,7 +233,7 @@ fn factor_kernel<const FMA: bool>(
     data: &mut [f64],
     inv_diag: &mut [f64],
 ) -> Result<(), FilmError> {
-    let s = b + 1;
+    let s = b + PAD;
     for k in 0..n {
         let (head, tail) = data.split_at_mut((k + 1) * s);
         let col = &mut head[k * s..];
@@ -189,12 +249,14 @@ fn factor_kernel<const FMA: bool>(
         for v in &mut col[1..=bk] {
             *v *= inv;
         }
-        let col = &col[..=bk];
+        // Column k+d takes rows k+d‥k+b of column k: b+1−d entries, padded to a multiple
+        // of four (the padding of column k is zero, so the extra entries are unchanged).
         for d in 1..=bk {
             let v = col[d];
             if v != 0.0 {
+                let len = up4(b + 1 - d);
                 let start = (d - 1) * s;
-                axpy::<FMA>(&mut tail[start..start + bk - d + 1], &col[d..], v);
+                axpy::<FMA>(&mut tail[start..start + len], &col[d..d + len], v);
             }
         }
     }
@@ -203,27 +265,23 @@ fn factor_kernel<const FMA: bool>(
 
 #[inline(always)]
 fn solve_kernel<const FMA: bool>(n: usize, b: usize, data: &[f64], inv: &[f64], x: &mut [f64]) {
-    let s = b + 1;
-    // L y = r (column oriented).
+    let s = b + PAD;
+    let (l1, l2) = (up4(b), up4(b.saturating_sub(1)));
+    // L y = r (column oriented), over padded lengths: x has ≥ b + 3 zeros after entry n.
     for k in 0..n {
-        let col = &data[k * s..];
+        let col = &data[k * s..(k + 1) * s];
         let yk = x[k] * inv[k];
         x[k] = yk;
-        let bk = b.min(n - 1 - k);
         if yk != 0.0 {
-            axpy::<FMA>(&mut x[k + 1..=k + bk], &col[1..=bk], yk);
+            axpy::<FMA>(&mut x[k + 1..k + 1 + l1], &col[1..1 + l1], yk);
         }
     }
     // Lᵀ x = y (dot products along the columns of L). The term in x[k+1], which was
     // computed last, is added last so that the rest of the dot product overlaps.
     for k in (0..n).rev() {
-        let col = &data[k * s..];
-        let bk = b.min(n - 1 - k);
-        let mut v = x[k];
-        if bk >= 1 {
-            v -= dot::<FMA>(&x[k + 2..=k + bk], &col[2..=bk]);
-            v -= col[1] * x[k + 1];
-        }
+        let col = &data[k * s..(k + 1) * s];
+        let mut v = x[k] - dot::<FMA>(&x[k + 2..k + 2 + l2], &col[2..2 + l2]);
+        v -= col[1] * x[k + 1];
         x[k] = v * inv[k];
     }
 }
@@ -236,7 +294,7 @@ fn solve_multi_kernel<const R: usize, const FMA: bool>(
     inv: &[f64],
     x: &mut [[f64; R]],
 ) {
-    let s = b + 1;
+    let s = b + PAD;
     let fmadd = |acc: f64, l: f64, v: f64| {
         if FMA {
             (-l).mul_add(v, acc)
@@ -309,6 +367,7 @@ mod tests {
             .unwrap();
         band.factor().unwrap();
         let mut x = r;
+        x.resize(band.padded_len(), 0.0);
         band.solve_in_place(&mut x);
         for i in 0..n {
             assert!(

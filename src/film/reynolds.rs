@@ -169,6 +169,8 @@ impl FilmSolver {
             nt
         };
         let n = nt * m;
+        let band = BandCholesky::new(n, b);
+        let padded = band.padded_len();
         Ok(Self {
             bearing: bearing.clone(),
             nt,
@@ -187,12 +189,12 @@ impl FilmSolver {
             w_z,
             groove,
             index,
-            band: BandCholesky::new(n, b),
+            band,
             h_t: vec![0.0; n],
             h3_t: vec![0.0; n],
             h_z: vec![0.0; nt * (nz - 1)],
             h3_z: vec![0.0; nt * (nz - 1)],
-            work: vec![0.0; n],
+            work: vec![0.0; padded],
             p: vec![0.0; n],
             dp: vec![0.0; n],
             work8: vec![[0.0; 8]; n],
@@ -481,6 +483,7 @@ mod tests {
             }
         }
         b.band = BandCholesky::new(nt * m, 2 * m);
+        b.work = vec![0.0; b.band.padded_len()];
         for sv in [&mut a, &mut b] {
             sv.set_geometry(&s).unwrap();
             sv.solve_pressure(&s, 100.0, false).unwrap();
