@@ -265,15 +265,10 @@ fn tangent_jacobian_matches_centred_differences() {
         ];
         let fscale = d[0].hypot(d[1]);
         let mscale = d[2].hypot(d[3]);
-        for i in 0..4 {
+        for (i, di) in d.iter().enumerate() {
             let scale = if i < 2 { fscale } else { mscale };
-            let e = (jac.displacement[i][2 + q] - d[i]).abs() / scale;
-            assert!(
-                e < 1e-4,
-                "d f{i}/dS{q}: {} vs {}",
-                jac.displacement[i][2 + q],
-                d[i]
-            );
+            let got = jac.displacement[i][2 + q];
+            assert!((got - di).abs() / scale < 1e-4, "d f{i}/dS{q}: {got} vs {di}");
         }
     }
     // Tilt-rate column against a centred difference in Ṡ_x, with the dimensionless step

@@ -255,9 +255,14 @@ impl FilmSolver {
         let cols = self.tangent_columns(omega_rad_s, &dirs);
         for q in 0..4 {
             let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
-            for i in 0..4 {
-                jac.displacement[i][q] = cols[q][i] * unit;
-                jac.velocity[i][q] = cols[4 + q][i];
+            for (i, (d, v)) in jac
+                .displacement
+                .iter_mut()
+                .zip(jac.velocity.iter_mut())
+                .enumerate()
+            {
+                d[q] = cols[q][i] * unit;
+                v[q] = cols[4 + q][i];
             }
         }
         let all = jac.displacement.iter().chain(jac.velocity.iter()).flatten();

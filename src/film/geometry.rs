@@ -182,7 +182,7 @@ impl JournalState {
             return Err(FilmError::EccentricityTooLarge { eps });
         }
         let min = self.min_film(bearing);
-        if !(min.h_min > 0.0) {
+        if min.h_min.is_nan() || min.h_min <= 0.0 {
             return Err(FilmError::FilmContact {
                 h_min: min.h_min,
                 theta_rad: min.theta_rad,

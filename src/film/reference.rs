@@ -179,8 +179,8 @@ mod tests {
         };
         let sb = short_bearing(&b, eps, omega);
         let f0 = force(0.0, 0.0, 0.0, 0.0);
-        for a in 0..2 {
-            assert!((f0[a] - sb.force_rt[a]).abs() < 1e-6 * sb.force_rt[a].abs());
+        for (f, e) in f0.iter().zip(sb.force_rt) {
+            assert!((f - e).abs() < 1e-6 * e.abs());
         }
         let (dx, dv) = (1e-9, 1e-5);
         for j in 0..2 {
