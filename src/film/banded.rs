@@ -29,6 +29,7 @@ pub(crate) struct BandCholesky {
     /// 1 / L[k, k] after `factor`.
     inv_diag: Vec<f64>,
     /// Use the AVX2 + FMA kernels (x86-64, detected once at construction).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
     fma: bool,
 }
 
