@@ -1,8 +1,8 @@
 //! Banded Cholesky factorisation A = L Lᵀ of a symmetric positive definite matrix, stored
 //! as its lower band column by column (allocation-free after construction).
 //!
-//! Storage: column k occupies `data[k s .. (k+1) s]` with stride s = b + 4; entry `d ≤ b`
-//! of it is A[k+d, k] (and, after [`BandCholesky::factor`], L[k+d, k]); entries b+1‥b+3
+//! Storage: column k occupies `data[k s .. (k+1) s]` with stride s = b + 5; entry `d ≤ b`
+//! of it is A[k+d, k] (and, after [`BandCholesky::factor`], L[k+d, k]); entries b+1‥b+4
 //! are zero padding. The right-looking update of column k+d by column k is then a
 //! contiguous axpy, and the padding lets every axpy run over whole groups of four (no
 //! scalar remainder loops: at these bandwidths the remainders cost more than the FMAs).
@@ -10,8 +10,9 @@
 
 use super::error::FilmError;
 
-/// Column stride minus the half-bandwidth: one diagonal entry plus three zeros of padding.
-const PAD: usize = 4;
+/// Column stride minus the half-bandwidth: one diagonal entry plus four zeros of padding
+/// (what the padded two-column update reads past the band).
+const PAD: usize = 5;
 
 /// `v` rounded up to a multiple of four.
 #[inline(always)]
@@ -79,7 +80,7 @@ impl BandCholesky {
         factor_kernel::<false>(self.n, self.b, &mut self.data, &mut self.inv_diag)
     }
 
-    /// Length of the work vector [`BandCholesky::solve_in_place`] needs: n + b + 4
+    /// Length of the work vector [`BandCholesky::solve_in_place`] needs: n + b + 5
     /// (the entries after n must be zero).
     pub(crate) fn padded_len(&self) -> usize {
         self.n + self.b + PAD
@@ -167,6 +168,26 @@ fn axpy<const FMA: bool>(dst: &mut [f64], src: &[f64], v: f64) {
     }
 }
 
+/// dst −= v0 · s0 + v1 · s1 over whole groups of four (all slices the same length).
+#[inline(always)]
+fn axpy2<const FMA: bool>(dst: &mut [f64], s0: &[f64], v0: f64, s1: &[f64], v1: f64) {
+    #[cfg(target_arch = "x86_64")]
+    if FMA {
+        // SAFETY: the FMA kernels are entered only after AVX2 and FMA were detected.
+        unsafe { axpy2_avx2(dst, s0, v0, s1, v1) };
+        return;
+    }
+    for ((x, y0), y1) in dst
+        .chunks_exact_mut(4)
+        .zip(s0.chunks_exact(4))
+        .zip(s1.chunks_exact(4))
+    {
+        for l in 0..4 {
+            x[l] -= v0 * y0[l] + v1 * y1[l];
+        }
+    }
+}
+
 /// Σ a_i b_i over whole groups of four, with four partial sums.
 #[inline(always)]
 fn dot<const FMA: bool>(a: &[f64], b: &[f64]) -> f64 {
@@ -207,6 +228,27 @@ unsafe fn axpy_avx2(dst: &mut [f64], src: &[f64], v: f64) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline]
+unsafe fn axpy2_avx2(dst: &mut [f64], s0: &[f64], v0: f64, s1: &[f64], v1: f64) {
+    use std::arch::x86_64::{_mm256_fnmadd_pd, _mm256_loadu_pd, _mm256_set1_pd, _mm256_storeu_pd};
+    let n = dst.len().min(s0.len()).min(s1.len()) & !3;
+    let (w0, w1) = (_mm256_set1_pd(v0), _mm256_set1_pd(v1));
+    let (d, p0, p1) = (dst.as_mut_ptr(), s0.as_ptr(), s1.as_ptr());
+    let mut i = 0;
+    while i < n {
+        // SAFETY: i + 4 ≤ n ≤ all three lengths.
+        unsafe {
+            let x = _mm256_loadu_pd(d.add(i));
+            let x = _mm256_fnmadd_pd(w0, _mm256_loadu_pd(p0.add(i)), x);
+            let x = _mm256_fnmadd_pd(w1, _mm256_loadu_pd(p1.add(i)), x);
+            _mm256_storeu_pd(d.add(i), x);
+        }
+        i += 4;
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
 unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
     use std::arch::x86_64::{
         _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_fmadd_pd, _mm256_loadu_pd,
@@ -227,6 +269,34 @@ unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
     _mm_cvtsd_f64(_mm_add_pd(pair, _mm_unpackhi_pd(pair, pair)))
 }
 
+/// Takes the pivot of column `k` (stored in `col`, rows k‥k+b) and scales the column.
+#[inline(always)]
+fn pivot_column(
+    k: usize,
+    b: usize,
+    col: &mut [f64],
+    inv_diag: &mut [f64],
+) -> Result<(), FilmError> {
+    let pivot = col[0];
+    if !(pivot > 0.0 && pivot.is_finite()) {
+        return Err(FilmError::NotPositiveDefinite { index: k, pivot });
+    }
+    let lkk = pivot.sqrt();
+    col[0] = lkk;
+    let inv = 1.0 / lkk;
+    inv_diag[k] = inv;
+    // Entries beyond the last row are zero, so the whole band can be scaled.
+    for v in &mut col[1..=b] {
+        *v *= inv;
+    }
+    Ok(())
+}
+
+/// Right-looking band Cholesky, two pivot columns at a time: every later column is updated
+/// by both pivots in one pass (dst −= v₀ src₀ + v₁ src₁), halving the loads and stores of
+/// the trailing update. Column k+d takes rows k+d‥k+b of column k (b+1−d entries) and
+/// rows k+d‥k+1+b of column k+1 (b+2−d entries), padded to a multiple of four: the zero
+/// padding of the pivot columns leaves the extra entries unchanged.
 #[inline(always)]
 fn factor_kernel<const FMA: bool>(
     n: usize,
@@ -235,31 +305,30 @@ fn factor_kernel<const FMA: bool>(
     inv_diag: &mut [f64],
 ) -> Result<(), FilmError> {
     let s = b + PAD;
-    for k in 0..n {
-        let (head, tail) = data.split_at_mut((k + 1) * s);
-        let col = &mut head[k * s..];
-        let pivot = col[0];
-        if !(pivot > 0.0 && pivot.is_finite()) {
-            return Err(FilmError::NotPositiveDefinite { index: k, pivot });
+    let mut k = 0;
+    while k < n {
+        if k + 1 == n {
+            pivot_column(k, b, &mut data[k * s..(k + 1) * s], inv_diag)?;
+            break;
         }
-        let lkk = pivot.sqrt();
-        col[0] = lkk;
-        let bk = b.min(n - 1 - k);
-        let inv = 1.0 / lkk;
-        inv_diag[k] = inv;
-        for v in &mut col[1..=bk] {
-            *v *= inv;
+        let (pivots, tail) = data.split_at_mut((k + 2) * s);
+        let (col0, col1) = pivots[k * s..].split_at_mut(s);
+        pivot_column(k, b, col0, inv_diag)?;
+        let v = col0[1];
+        if v != 0.0 {
+            let len = up4(b);
+            axpy::<FMA>(&mut col1[..len], &col0[1..1 + len], v);
         }
-        // Column k+d takes rows k+d‥k+b of column k: b+1−d entries, padded to a multiple
-        // of four (the padding of column k is zero, so the extra entries are unchanged).
-        for d in 1..=bk {
-            let v = col[d];
-            if v != 0.0 {
-                let len = up4(b + 1 - d);
-                let start = (d - 1) * s;
-                axpy::<FMA>(&mut tail[start..start + len], &col[d..d + len], v);
-            }
+        pivot_column(k + 1, b, col1, inv_diag)?;
+        let last = (b + 1).min(n - 1 - k);
+        for d in 2..=last {
+            let (v0, v1) = (col0[d], col1[d - 1]);
+            let len = up4(b + 2 - d);
+            let start = (d - 2) * s;
+            let dst = &mut tail[start..start + len];
+            axpy2::<FMA>(dst, &col0[d..d + len], v0, &col1[d - 1..d - 1 + len], v1);
         }
+        k += 2;
     }
     Ok(())
 }
