@@ -268,7 +268,10 @@ fn tangent_jacobian_matches_centred_differences() {
         for (i, di) in d.iter().enumerate() {
             let scale = if i < 2 { fscale } else { mscale };
             let got = jac.displacement[i][2 + q];
-            assert!((got - di).abs() / scale < 1e-4, "d f{i}/dS{q}: {got} vs {di}");
+            assert!(
+                (got - di).abs() / scale < 1e-4,
+                "d f{i}/dS{q}: {got} vs {di}"
+            );
         }
     }
     // Tilt-rate column against a centred difference in Ṡ_x, with the dimensionless step

@@ -75,7 +75,7 @@ impl Grid {
     pub fn refined(&self, factor: usize) -> Self {
         Self {
             n_theta: self.n_theta * factor,
-            n_z: (self.n_z - 1) * factor + 1,
+            n_z: self.n_z.saturating_sub(1) * factor + 1,
         }
     }
 

@@ -573,6 +573,12 @@ mod tests {
     }
 
     #[test]
+    fn solver_is_send_and_clone() {
+        fn assert_send<T: Send + Clone>() {}
+        assert_send::<FilmSolver>();
+    }
+
+    #[test]
     fn wrap_angle_range() {
         assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
         assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
