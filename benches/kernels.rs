@@ -68,28 +68,6 @@ fn database(c: &mut Criterion) {
                 acc += table.lookup(f, w).unwrap().bearings[3].k[0][0];
             }
             acc
-/// The Reynolds solver on the default production grid (72 × 15, half-Sommerfeld) for the
-/// paper's Table 1 bearing at ε = 0.8, 3000 rpm, slightly tilted.
-fn film_solver(c: &mut Criterion) {
-    use rotorlab::film::{Bearing, FilmSolver, JournalState};
-    let bearing = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
-    let mut solver = FilmSolver::new(&bearing).unwrap();
-    let omega = 3000.0 * std::f64::consts::TAU / 60.0;
-    let state = JournalState::from_polar(0.8, 0.7, 0.002f64.to_radians(), 1.2);
-    c.bench_function("film_static_solve_72x15", |b| {
-        b.iter(|| solver.solve(black_box(&state), omega).unwrap())
-    });
-    c.bench_function("film_coefficients_8_72x15", |b| {
-        b.iter(|| solver.coefficients(black_box(&state), omega).unwrap())
-    });
-    c.bench_function("film_jacobian_4x4_72x15", |b| {
-        b.iter(|| solver.jacobian(black_box(&state), omega).unwrap())
-    });
-    c.bench_function("film_equilibrium_72x15", |b| {
-        b.iter(|| {
-            solver
-                .equilibrium(black_box([0.0, 20_000.0]), 0.0, 0.0, omega)
-                .unwrap()
         })
     });
 }
@@ -154,5 +132,37 @@ fn rotor_kernels(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, film_thickness_field, film_solver, database, rotor_kernels);
+/// The Reynolds solver on the default production grid (72 × 15, half-Sommerfeld) for the
+/// paper's Table 1 bearing at ε = 0.8, 3000 rpm, slightly tilted.
+fn film_solver(c: &mut Criterion) {
+    use rotorlab::film::{Bearing, FilmSolver, JournalState};
+    let bearing = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
+    let mut solver = FilmSolver::new(&bearing).unwrap();
+    let omega = 3000.0 * std::f64::consts::TAU / 60.0;
+    let state = JournalState::from_polar(0.8, 0.7, 0.002f64.to_radians(), 1.2);
+    c.bench_function("film_static_solve_72x15", |b| {
+        b.iter(|| solver.solve(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_coefficients_8_72x15", |b| {
+        b.iter(|| solver.coefficients(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_jacobian_4x4_72x15", |b| {
+        b.iter(|| solver.jacobian(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_equilibrium_72x15", |b| {
+        b.iter(|| {
+            solver
+                .equilibrium(black_box([0.0, 20_000.0]), 0.0, 0.0, omega)
+                .unwrap()
+        })
+    });
+}
+
+criterion_group!(
+    benches,
+    film_thickness_field,
+    film_solver,
+    database,
+    rotor_kernels
+);
 criterion_main!(benches);

@@ -2,9 +2,9 @@
 
 use clap::{Parser, Subcommand};
 
+mod bearing;
 mod db;
 mod modal;
-mod bearing;
 
 #[derive(Parser)]
 #[command(
