@@ -10,6 +10,8 @@
 //!   lookup with the fill rule, λ_RMS, shards (paper §2.4 end, §2.6 end).
 //! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
 //!   (paper §2.2, eqs. 1–2, 15).
+//! * [`plot`] — the charts of the page and the study report, generic over plotters'
+//!   drawing backends (SVG natively, an HTML canvas in the page).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
@@ -17,6 +19,7 @@
 
 pub mod database;
 pub mod film;
+pub mod plot;
 pub mod rotor;
 pub mod web;
 
