@@ -132,5 +132,24 @@ fn rotor_kernels(c: &mut Criterion) {
     });
 }
 
+#[path = "../tests/plot_samples/mod.rs"]
+mod plot_samples;
+
+fn plot_kernels(c: &mut Criterion) {
+    use rotorlab::plot::{draw_campbell, svg::render_svg, Style};
+    // A 73 × 21 node (θ, z*) grid rasterised for a 600 × 300 px plotting area.
+    let (p, _) = plot_samples::field(73, 21, 0.7, 0.5);
+    c.bench_function("plot_heatmap_rgba_600x300", |b| {
+        b.iter(|| black_box(&p).rgba(600, 300).unwrap())
+    });
+    // Four branches × 57 speeds, four criticals, 1X line, rendered to an SVG string.
+    let data = plot_samples::campbell(57);
+    let style = Style::default();
+    c.bench_function("plot_campbell_svg", |b| {
+        b.iter(|| render_svg(760, 460, |a| draw_campbell(a, black_box(&data), &style)).unwrap())
+    });
+}
+
 criterion_group!(benches, film_thickness_field, database, rotor_kernels);
-criterion_main!(benches);
+criterion_group!(plot_benches, plot_kernels);
+criterion_main!(benches, plot_benches);
