@@ -161,32 +161,42 @@ pub fn rasterize_grid(
     if !(lo.is_finite() && hi.is_finite() && hi != lo) {
         return Err(PlotError::InvalidData(format!("colour range [{lo}, {hi}]")));
     }
-    let lut = viridis_lut();
+    let lut4: Vec<[u8; 4]> = viridis_lut()
+        .iter()
+        .map(|c| [c[0], c[1], c[2], 255])
+        .collect();
+    let nan4 = [NAN_RGB[0], NAN_RGB[1], NAN_RGB[2], 255];
     let scale = 255.0 / (hi - lo);
     let cols = pixel_cells(x_nodes, x_view, width);
     let rows = pixel_cells(y_nodes, y_view, height);
     let mut data = vec![0u8; (width * height * 4) as usize];
-    let (nx1, ny1) = (nx > 1, ny > 1);
+    // Per column: the two neighbouring nodes and the weight (a single node repeats).
+    let cols: Vec<(usize, usize, f64)> = cols
+        .into_iter()
+        .map(|(ix, fx)| (ix, if nx > 1 { ix + 1 } else { ix }, fx))
+        .collect();
+    let mut row = vec![0.0f64; nx];
     for (j, &(iy, fy)) in rows.iter().enumerate() {
-        let iy1 = if ny1 { iy + 1 } else { iy };
+        // Interpolate in y once per pixel row at every node column, then in x per pixel:
+        // the same bilinear value, with one lerp per pixel.
+        let iy1 = if ny > 1 { iy + 1 } else { iy };
         let r0 = &values[iy * nx..iy * nx + nx];
         let r1 = &values[iy1 * nx..iy1 * nx + nx];
+        for ((r, a), b) in row.iter_mut().zip(r0).zip(r1) {
+            *r = a + fy * (b - a);
+        }
         let line = &mut data[j * width as usize * 4..(j + 1) * width as usize * 4];
-        for (px, &(ix, fx)) in line.chunks_exact_mut(4).zip(cols.iter()) {
-            let ix1 = if nx1 { ix + 1 } else { ix };
-            let a = r0[ix] + fx * (r0[ix1] - r0[ix]);
-            let b = r1[ix] + fx * (r1[ix1] - r1[ix]);
-            let v = a + fy * (b - a);
-            let rgb = if v.is_finite() {
-                let k = ((v - lo) * scale).round().clamp(0.0, 255.0) as usize;
-                lut[k]
+        for (px, &(ix, ix1, fx)) in line.chunks_exact_mut(4).zip(cols.iter()) {
+            let (a, b) = (row[ix], row[ix1]);
+            let v = a + fx * (b - a);
+            let rgba = if v.is_finite() {
+                // +0.5 then truncation rounds; `as` saturates, the clamp keeps 0…255.
+                let k = ((v - lo) * scale + 0.5).clamp(0.0, 255.0) as usize;
+                &lut4[k]
             } else {
-                NAN_RGB
+                &nan4
             };
-            px[0] = rgb[0];
-            px[1] = rgb[1];
-            px[2] = rgb[2];
-            px[3] = 255;
+            px.copy_from_slice(rgba);
         }
     }
     Ok(RgbaImage {
