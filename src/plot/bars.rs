@@ -162,7 +162,7 @@ pub fn draw_participation<DB: DrawingBackend>(
     check_size(
         area,
         style,
-        200.0 * data.measures.len().max(1) as f64,
+        150.0 * data.measures.len().max(1) as f64,
         160.0,
     )?;
     data.validate()?;
