@@ -132,5 +132,56 @@ fn rotor_kernels(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, film_thickness_field, database, rotor_kernels);
-criterion_main!(benches);
+/// The Reynolds solver on the default production grid (72 × 15, half-Sommerfeld) for the
+/// paper's Table 1 bearing at ε = 0.8, 3000 rpm, slightly tilted.
+fn film_solver(c: &mut Criterion) {
+    use rotorlab::film::{Bearing, FilmSolver, JournalState};
+    let bearing = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
+    let mut solver = FilmSolver::new(&bearing).unwrap();
+    let omega = 3000.0 * std::f64::consts::TAU / 60.0;
+    let state = JournalState::from_polar(0.8, 0.7, 0.002f64.to_radians(), 1.2);
+    c.bench_function("film_static_solve_72x15", |b| {
+        b.iter(|| solver.solve(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_coefficients_8_72x15", |b| {
+        b.iter(|| solver.coefficients(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_jacobian_4x4_72x15", |b| {
+        b.iter(|| solver.jacobian(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_equilibrium_72x15", |b| {
+        b.iter(|| {
+            solver
+                .equilibrium(black_box([0.0, 20_000.0]), 0.0, 0.0, omega)
+                .unwrap()
+        })
+    });
+}
+
+#[path = "../tests/plot_samples/mod.rs"]
+mod plot_samples;
+
+fn plot_kernels(c: &mut Criterion) {
+    use rotorlab::plot::{draw_campbell, svg::render_svg, Style};
+    // A 73 × 21 node (θ, z*) grid rasterised for a 600 × 300 px plotting area.
+    let (p, _) = plot_samples::field(73, 21, 0.7, 0.5);
+    c.bench_function("plot_heatmap_rgba_600x300", |b| {
+        b.iter(|| black_box(&p).rgba(600, 300).unwrap())
+    });
+    // Four branches × 57 speeds, four criticals, 1X line, rendered to an SVG string.
+    let data = plot_samples::campbell(57);
+    let style = Style::default();
+    c.bench_function("plot_campbell_svg", |b| {
+        b.iter(|| render_svg(760, 460, |a| draw_campbell(a, black_box(&data), &style)).unwrap())
+    });
+}
+
+criterion_group!(
+    benches,
+    film_thickness_field,
+    film_solver,
+    database,
+    rotor_kernels
+);
+criterion_group!(plot_benches, plot_kernels);
+criterion_main!(benches, plot_benches);

@@ -12,6 +12,8 @@
 //!   converged coefficients (paper §2.4, eqs. 3–6, 12–14).
 //! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
 //!   (paper §2.2, eqs. 1–2, 15).
+//! * [`plot`] — the charts of the page and the study report, generic over plotters'
+//!   drawing backends (SVG natively, an HTML canvas in the page).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
@@ -20,6 +22,7 @@
 pub mod database;
 pub mod equilibrium;
 pub mod film;
+pub mod plot;
 pub mod rotor;
 pub mod web;
 

@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod bearing;
 mod db;
 mod modal;
 
@@ -26,6 +27,8 @@ enum Command {
     MergeDb(db::MergeDbArgs),
     /// Modal analysis at one speed with linear supports (docs/cli.md).
     Modal(modal::ModalArgs),
+    /// One journal bearing: film force, moments, p_max, h_min and the 8 coefficients.
+    Bearing(bearing::BearingArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -39,5 +42,6 @@ pub fn run() -> i32 {
         Command::DbInfo(args) => db::db_info(&args),
         Command::MergeDb(args) => db::merge_db(&args),
         Command::Modal(args) => modal::run(args),
+        Command::Bearing(args) => bearing::run(&args),
     }
 }
