@@ -176,8 +176,31 @@ fn plot_kernels(c: &mut Criterion) {
     });
 }
 
+/// One coupled FSI point of the default rig (4 journals, 72 × 15 film grid) at 12.5 N and
+/// 3000 rpm: cold (from the journals held centred) and warm-started from 12 N.
+fn equilibrium_point(c: &mut Criterion) {
+    use rotorlab::equilibrium::{PointOptions, Rig};
+    let rig = Rig::default_rig().expect("default rig");
+    let mut films = rig.films(3000.0).expect("films");
+    let opts = PointOptions::default();
+    c.bench_function("equilibrium_point_cold", |b| {
+        b.iter(|| {
+            rig.solve(&mut films, black_box(12.5), 3000.0, None, &opts)
+                .unwrap()
+        })
+    });
+    let near = rig.solve(&mut films, 12.0, 3000.0, None, &opts).unwrap();
+    c.bench_function("equilibrium_point_warm", |b| {
+        b.iter(|| {
+            rig.solve(&mut films, black_box(12.5), 3000.0, Some(&near), &opts)
+                .unwrap()
+        })
+    });
+}
+
 criterion_group!(
     benches,
+    equilibrium_point,
     film_thickness_field,
     film_solver,
     database,

@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 
 mod bearing;
 mod db;
+mod equilibrium;
 mod modal;
 
 #[derive(Parser)]
@@ -27,6 +28,8 @@ enum Command {
     MergeDb(db::MergeDbArgs),
     /// Modal analysis at one speed with linear supports (docs/cli.md).
     Modal(modal::ModalArgs),
+    /// Coupled shaft–oil-film equilibrium of all journals at one load and speed.
+    Equilibrium(equilibrium::EquilibriumArgs),
     /// One journal bearing: film force, moments, p_max, h_min and the 8 coefficients.
     Bearing(bearing::BearingArgs),
 }
@@ -43,5 +46,6 @@ pub fn run() -> i32 {
         Command::MergeDb(args) => db::merge_db(&args),
         Command::Modal(args) => modal::run(args),
         Command::Bearing(args) => bearing::run(&args),
+        Command::Equilibrium(args) => equilibrium::run(&args),
     }
 }

@@ -55,14 +55,18 @@ impl JournalFilms for HydrodynamicFilms {
         let state = self.state(i, u);
         let c = self.clearance(i);
         let omega = self.omega_rad_s;
-        let (sol, jac) = self.solvers[i].jacobian(&state, omega).map_err(|e| match e {
-            FilmError::FilmContact { h_min, .. } => EquilibriumError::FilmContact { journal: i, h_min },
-            FilmError::EccentricityTooLarge { .. } => EquilibriumError::FilmContact {
-                journal: i,
-                h_min: 0.0,
-            },
-            other => EquilibriumError::Film(other),
-        })?;
+        let (sol, jac) = self.solvers[i]
+            .jacobian(&state, omega)
+            .map_err(|e| match e {
+                FilmError::FilmContact { h_min, .. } => {
+                    EquilibriumError::FilmContact { journal: i, h_min }
+                }
+                FilmError::EccentricityTooLarge { .. } => EquilibriumError::FilmContact {
+                    journal: i,
+                    h_min: 0.0,
+                },
+                other => EquilibriumError::Film(other),
+            })?;
         Ok(FilmReaction {
             force: sol.force_n,
             moment: sol.moment_nm,

@@ -3,15 +3,17 @@
 pub mod condense;
 pub mod films;
 pub mod newton;
+pub mod rig;
 pub mod system;
 
 pub use condense::Condensation;
 pub use films::HydrodynamicFilms;
-pub use system::{CoupledSystem, ShaftData};
 pub use newton::{
     CondensedShaft, FilmReaction, IterationRecord, JournalFilms, NewtonOptions, NewtonOutcome,
     Relaxation,
 };
+pub use rig::{BearingState, EquilibriumState, NodeDeflection, PointOptions, Rig, DEFAULT_LAMBDA};
+pub use system::{CoupledSystem, ShaftData};
 
 /// Why a coupled equilibrium could not be found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
