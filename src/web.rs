@@ -51,3 +51,326 @@ pub fn min_film_thickness(eps: f64, phi_deg: f64, ki: f64, alpha_deg: f64, n: u3
     }
     h_min
 }
+
+// ---------------------------------------------------------------------------------------
+// Film (one bearing) and rotor (modal analysis) entry points. Each exported function is a
+// thin wrapper around a plain-Rust function of the same name plus `_result`, which the
+// native tests and benches can call (a `JsValue` cannot be built outside wasm).
+
+use crate::film::JournalState;
+use crate::film::{Bearing, DynamicCoefficients, FilmError, FilmSolution, FilmSolver, Grid};
+use crate::rotor::{Assembly, ModalMethod, RotorError, RotorModel, SupportCoefficients, Whirl};
+use serde::Serialize;
+use std::cell::RefCell;
+
+thread_local! {
+    /// The last film solver, reused while the bearing (geometry, oil, grid) is unchanged so
+    /// that repeated calls from a slider do not reallocate the Reynolds system.
+    static FILM_SOLVER: RefCell<Option<FilmSolver>> = const { RefCell::new(None) };
+    /// The default rig's assembly, built on first use (it does not depend on the inputs).
+    static DEFAULT_RIG: RefCell<Option<Assembly>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` with a solver for `bearing`, reusing the cached one if its bearing is equal.
+fn with_film_solver<T>(
+    bearing: Bearing,
+    f: impl FnOnce(&mut FilmSolver) -> Result<T, FilmError>,
+) -> Result<T, FilmError> {
+    FILM_SOLVER.with(|cell| {
+        let mut slot = cell.borrow_mut();
+        if slot.as_ref().is_none_or(|s| s.bearing() != &bearing) {
+            *slot = Some(FilmSolver::new(&bearing)?);
+        }
+        f(slot.as_mut().expect("solver set above"))
+    })
+}
+
+/// The bearing of `d` (m), `l` (m), radial clearance `c` (m), viscosity `mu` (Pa·s) on an
+/// `n_theta` × `n_z` grid (half-Sommerfeld), and the static journal state of eq. 5 from
+/// ε, attitude φ, inclination γ and its azimuth α (degrees); spin in rpm → rad/s.
+#[allow(clippy::too_many_arguments)]
+fn bearing_case(
+    d: f64,
+    l: f64,
+    c: f64,
+    mu: f64,
+    speed_rpm: f64,
+    eps: f64,
+    attitude_deg: f64,
+    tilt_deg: f64,
+    tilt_azimuth_deg: f64,
+    n_theta: u32,
+    n_z: u32,
+) -> Result<(Bearing, JournalState, f64), FilmError> {
+    let grid = Grid::new(n_theta as usize, n_z as usize);
+    let bearing = Bearing::new(d, l, c, mu)?.with_grid(grid);
+    bearing.validate()?;
+    let state = JournalState::from_polar(
+        eps,
+        attitude_deg.to_radians(),
+        tilt_deg.to_radians(),
+        tilt_azimuth_deg.to_radians(),
+    );
+    Ok((bearing, state, speed_rpm * std::f64::consts::TAU / 60.0))
+}
+
+/// What `solveBearing` returns to the page (SI units; angles in degrees).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BearingResult {
+    /// Oil-film force on the journal [F_x, F_y] (N), eq. 11.
+    pub force: [f64; 2],
+    /// Generalised moments [M_φx, M_φy] about the bearing centre (N·m), eq. 11.
+    pub moment: [f64; 2],
+    /// Peak film pressure (Pa).
+    pub p_max: f64,
+    /// Minimum film thickness h_min (m), tilted edges included.
+    pub h_min: f64,
+    /// |F| (N).
+    pub load_capacity: f64,
+}
+
+impl From<&FilmSolution> for BearingResult {
+    fn from(s: &FilmSolution) -> Self {
+        Self {
+            force: s.force_n,
+            moment: s.moment_nm,
+            p_max: s.pressure_max_pa,
+            h_min: s.film_min_m,
+            load_capacity: s.load_capacity_n,
+        }
+    }
+}
+
+/// Plain-Rust body of [`solve_bearing`].
+#[allow(clippy::too_many_arguments)]
+pub fn solve_bearing_result(
+    d: f64,
+    l: f64,
+    c: f64,
+    mu: f64,
+    speed_rpm: f64,
+    eps: f64,
+    attitude_deg: f64,
+    tilt_deg: f64,
+    tilt_azimuth_deg: f64,
+    n_theta: u32,
+    n_z: u32,
+) -> Result<BearingResult, FilmError> {
+    let (bearing, state, omega) = bearing_case(
+        d,
+        l,
+        c,
+        mu,
+        speed_rpm,
+        eps,
+        attitude_deg,
+        tilt_deg,
+        tilt_azimuth_deg,
+        n_theta,
+        n_z,
+    )?;
+    with_film_solver(bearing, |s| s.solve(&state, omega).map(|r| (&r).into()))
+}
+
+/// Static Reynolds solve of one bearing (eqs. 7–11): `{force, moment, p_max, h_min,
+/// load_capacity}`. Bad input throws an `Error` with the film error's message.
+#[wasm_bindgen(js_name = solveBearing)]
+#[allow(clippy::too_many_arguments)]
+pub fn solve_bearing(
+    d: f64,
+    l: f64,
+    c: f64,
+    mu: f64,
+    speed_rpm: f64,
+    eps: f64,
+    attitude_deg: f64,
+    tilt_deg: f64,
+    tilt_azimuth_deg: f64,
+    n_theta: u32,
+    n_z: u32,
+) -> Result<JsValue, JsError> {
+    let r = solve_bearing_result(
+        d,
+        l,
+        c,
+        mu,
+        speed_rpm,
+        eps,
+        attitude_deg,
+        tilt_deg,
+        tilt_azimuth_deg,
+        n_theta,
+        n_z,
+    )?;
+    Ok(serde_wasm_bindgen::to_value(&r)?)
+}
+
+/// What `bearingCoefficients` returns: eq. 16 coefficients, row-major 2 × 2.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CoefficientsResult {
+    /// [[Kxx, Kxy], [Kyx, Kyy]] (N/m).
+    pub k: [[f64; 2]; 2],
+    /// [[Cxx, Cxy], [Cyx, Cyy]] (N·s/m).
+    pub c: [[f64; 2]; 2],
+    /// |F| at the operating point (N).
+    pub load: f64,
+}
+
+impl From<&DynamicCoefficients> for CoefficientsResult {
+    fn from(d: &DynamicCoefficients) -> Self {
+        Self {
+            k: d.k,
+            c: d.c,
+            load: d.load_n,
+        }
+    }
+}
+
+/// Plain-Rust body of [`bearing_coefficients`].
+#[allow(clippy::too_many_arguments)]
+pub fn bearing_coefficients_result(
+    d: f64,
+    l: f64,
+    c: f64,
+    mu: f64,
+    speed_rpm: f64,
+    eps: f64,
+    attitude_deg: f64,
+    tilt_deg: f64,
+    tilt_azimuth_deg: f64,
+    n_theta: u32,
+    n_z: u32,
+) -> Result<CoefficientsResult, FilmError> {
+    let (bearing, state, omega) = bearing_case(
+        d,
+        l,
+        c,
+        mu,
+        speed_rpm,
+        eps,
+        attitude_deg,
+        tilt_deg,
+        tilt_azimuth_deg,
+        n_theta,
+        n_z,
+    )?;
+    with_film_solver(bearing, |s| {
+        s.coefficients(&state, omega).map(|(_, k)| (&k).into())
+    })
+}
+
+/// Stiffness and damping coefficients of one bearing (eq. 16, centred differences):
+/// `{k: [[..],[..]], c: [[..],[..]], load}`. Same inputs as `solveBearing`.
+#[wasm_bindgen(js_name = bearingCoefficients)]
+#[allow(clippy::too_many_arguments)]
+pub fn bearing_coefficients(
+    d: f64,
+    l: f64,
+    c: f64,
+    mu: f64,
+    speed_rpm: f64,
+    eps: f64,
+    attitude_deg: f64,
+    tilt_deg: f64,
+    tilt_azimuth_deg: f64,
+    n_theta: u32,
+    n_z: u32,
+) -> Result<JsValue, JsError> {
+    let r = bearing_coefficients_result(
+        d,
+        l,
+        c,
+        mu,
+        speed_rpm,
+        eps,
+        attitude_deg,
+        tilt_deg,
+        tilt_azimuth_deg,
+        n_theta,
+        n_z,
+    )?;
+    Ok(serde_wasm_bindgen::to_value(&r)?)
+}
+
+/// Modes returned by `modalDefaultRig` (the lowest ones; the page shows a few).
+pub const MODES_RETURNED: usize = 12;
+
+/// One mode as the page sees it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeResult {
+    /// Damped natural frequency (Hz).
+    pub frequency_hz: f64,
+    /// Undamped natural frequency |λ|/2π (Hz).
+    pub natural_frequency_hz: f64,
+    /// Damping ratio ζ.
+    pub damping_ratio: f64,
+    /// "forward", "backward" or "mixed".
+    pub whirl: Whirl,
+}
+
+/// Plain-Rust body of [`modal_default_rig`].
+pub fn modal_default_rig_result(
+    speed_rpm: f64,
+    journal_stiffness: f64,
+    journal_damping: f64,
+    reduced_basis: Option<u32>,
+) -> Result<Vec<ModeResult>, RotorError> {
+    for (name, v) in [
+        ("journal_stiffness", journal_stiffness),
+        ("journal_damping", journal_damping),
+        ("speed_rpm", speed_rpm),
+    ] {
+        if !v.is_finite() || (name != "speed_rpm" && v < 0.0) {
+            return Err(RotorError::InvalidArgument {
+                name: name.into(),
+                message: format!("{v} must be finite and (for K, C) non-negative"),
+            });
+        }
+    }
+    let method = match reduced_basis {
+        None => ModalMethod::Full,
+        Some(n) => ModalMethod::Reduced {
+            n_basis: n as usize,
+        },
+    };
+    DEFAULT_RIG.with(|cell| {
+        let mut slot = cell.borrow_mut();
+        if slot.is_none() {
+            *slot = Some(Assembly::new(&RotorModel::default_rig())?);
+        }
+        let asm = slot.as_ref().expect("assembly set above");
+        let extra: Vec<SupportCoefficients> = asm
+            .journals
+            .iter()
+            .map(|j| SupportCoefficients::isotropic(j.node, journal_stiffness, journal_damping))
+            .collect();
+        let speed = speed_rpm * std::f64::consts::PI / 30.0;
+        let modal = crate::rotor::modal_analysis(asm, speed, &extra, method)?;
+        Ok(modal
+            .modes
+            .iter()
+            .take(MODES_RETURNED)
+            .map(|m| ModeResult {
+                frequency_hz: m.frequency_hz,
+                natural_frequency_hz: m.natural_frequency_hz,
+                damping_ratio: m.damping_ratio,
+                whirl: m.whirl,
+            })
+            .collect())
+    })
+}
+
+/// Modal analysis of the default rig (112 DOF) with its four journals replaced by isotropic
+/// springs `journal_stiffness` (N/m) and dampers `journal_damping` (N·s/m) at `speed_rpm`:
+/// the lowest modes as `[{frequency_hz, natural_frequency_hz, damping_ratio, whirl}]`.
+/// `reduced_basis` = n uses modal truncation onto n undamped modes; omitted → full solve.
+#[wasm_bindgen(js_name = modalDefaultRig)]
+pub fn modal_default_rig(
+    speed_rpm: f64,
+    journal_stiffness: f64,
+    journal_damping: f64,
+    reduced_basis: Option<u32>,
+) -> Result<JsValue, JsError> {
+    let r = modal_default_rig_result(speed_rpm, journal_stiffness, journal_damping, reduced_basis)?;
+    Ok(serde_wasm_bindgen::to_value(&r)?)
+}

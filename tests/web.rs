@@ -23,3 +23,159 @@ fn min_film_thickness_includes_the_tilted_edge() {
     let h = web::min_film_thickness(0.5, 0.0, 0.6, 0.0, 360);
     assert!((h - 0.2).abs() < 1e-12, "H_min = {h}");
 }
+
+/// The benches' case: Table 1 bearing, ε = 0.8, φ = 0.7 rad, γ = 0.002°, α = 1.2 rad, 3000 rpm.
+const CASE: (f64, f64, f64, f64, f64, f64, f64, f64, f64) = (
+    0.06,
+    0.066,
+    30e-6,
+    9e-3,
+    3000.0,
+    0.8,
+    40.107_045_659_157_63,
+    0.002,
+    68.754_935_415_698_8,
+);
+
+fn native_case() -> (
+    rotorlab::film::FilmSolver,
+    rotorlab::film::JournalState,
+    f64,
+) {
+    use rotorlab::film::{Bearing, FilmSolver, JournalState};
+    let bearing = Bearing::new(CASE.0, CASE.1, CASE.2, CASE.3).unwrap();
+    let state = JournalState::from_polar(
+        CASE.5,
+        CASE.6.to_radians(),
+        CASE.7.to_radians(),
+        CASE.8.to_radians(),
+    );
+    let omega = CASE.4 * std::f64::consts::TAU / 60.0;
+    (FilmSolver::new(&bearing).unwrap(), state, omega)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+#[wasm_bindgen_test]
+fn solve_bearing_matches_the_native_solver() {
+    let c = CASE;
+    let r = web::solve_bearing_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    let (mut solver, state, omega) = native_case();
+    let s = solver.solve(&state, omega).unwrap();
+    // Same code, same inputs (the degree round trip perturbs angles by ~1 ulp): 1e-12.
+    for i in 0..2 {
+        assert!(rel(r.force[i], s.force_n[i]) < 1e-12, "{r:?} vs {s:?}");
+    }
+    assert!(rel(r.p_max, s.pressure_max_pa) < 1e-12);
+    // Physics: h_min ≥ C(1 − ε) − tilt at the edge, and ≤ C(1 − ε) (tilt only thins).
+    let tilt_edge = 0.5 * c.1 * c.7.to_radians().tan();
+    assert!(r.h_min <= c.2 * (1.0 - c.5) + 1e-15, "h_min = {}", r.h_min);
+    assert!(
+        r.h_min >= c.2 * (1.0 - c.5) - tilt_edge - 1e-15,
+        "h_min = {}",
+        r.h_min
+    );
+    // The film pushes the journal back: F · e < 0.
+    let phi = c.6.to_radians();
+    assert!(r.force[0] * phi.cos() + r.force[1] * phi.sin() < 0.0);
+}
+
+#[wasm_bindgen_test]
+fn bearing_coefficients_match_the_native_solver() {
+    let c = CASE;
+    let r = web::bearing_coefficients_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15)
+        .unwrap();
+    let (mut solver, state, omega) = native_case();
+    let (_, k) = solver.coefficients(&state, omega).unwrap();
+    for i in 0..2 {
+        for j in 0..2 {
+            assert!(rel(r.k[i][j], k.k[i][j]) < 1e-9, "{r:?} vs {k:?}");
+            assert!(rel(r.c[i][j], k.c[i][j]) < 1e-9, "{r:?} vs {k:?}");
+        }
+    }
+    // Direct damping is positive for a plain bearing.
+    assert!(r.c[0][0] > 0.0 && r.c[1][1] > 0.0);
+}
+
+#[wasm_bindgen_test]
+fn bad_bearing_input_is_an_error_not_a_panic() {
+    let c = CASE;
+    // ε = 1: contact.
+    assert!(
+        web::solve_bearing_result(c.0, c.1, c.2, c.3, c.4, 1.0, c.6, c.7, c.8, 72, 15).is_err()
+    );
+    // Negative clearance and a 1 × 1 grid.
+    assert!(
+        web::solve_bearing_result(c.0, c.1, -1.0, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).is_err()
+    );
+    assert!(
+        web::bearing_coefficients_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 1, 1)
+            .is_err()
+    );
+}
+
+#[wasm_bindgen_test]
+fn modal_default_rig_matches_the_native_analysis() {
+    use rotorlab::rotor::{modal_analysis, Assembly, ModalMethod, RotorModel, SupportCoefficients};
+    let asm = Assembly::new(&RotorModel::default_rig()).unwrap();
+    let extra: Vec<_> = asm
+        .journals
+        .iter()
+        .map(|j| SupportCoefficients::isotropic(j.node, 3e6, 300.0))
+        .collect();
+    let speed = 3000.0 * std::f64::consts::PI / 30.0;
+    let full = modal_analysis(&asm, speed, &extra, ModalMethod::Full).unwrap();
+    let web_full = web::modal_default_rig_result(3000.0, 3e6, 300.0, None).unwrap();
+    assert_eq!(web_full.len(), web::MODES_RETURNED);
+    for (w, m) in web_full.iter().zip(&full.modes) {
+        assert!(
+            rel(w.frequency_hz, m.frequency_hz) < 1e-9,
+            "{w:?} vs {}",
+            m.frequency_hz
+        );
+        assert_eq!(w.whirl, m.whirl);
+    }
+    // Sorted, positive, and split by gyroscopics into forward/backward pairs.
+    assert!(web_full[0].frequency_hz > 0.0);
+    assert!(web_full
+        .windows(2)
+        .all(|p| p[0].natural_frequency_hz <= p[1].natural_frequency_hz));
+    // The reduced solve (30 basis modes) reproduces the lowest four within 0.1 %.
+    let red = web::modal_default_rig_result(3000.0, 3e6, 300.0, Some(30)).unwrap();
+    for (r, f) in red.iter().zip(&web_full).take(4) {
+        assert!(rel(r.frequency_hz, f.frequency_hz) < 1e-3, "{r:?} vs {f:?}");
+    }
+    // Errors: zero basis, negative stiffness.
+    assert!(web::modal_default_rig_result(3000.0, 3e6, 300.0, Some(0)).is_err());
+    assert!(web::modal_default_rig_result(3000.0, -1.0, 300.0, None).is_err());
+}
+
+/// The exported wrappers themselves (JsValue exists only in wasm).
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen_test]
+fn js_wrappers_return_objects_and_throw() {
+    let c = CASE;
+    let v = web::solve_bearing(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    let p_max = js_sys::Reflect::get(&v, &"p_max".into())
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    let native =
+        web::solve_bearing_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    assert_eq!(p_max, native.p_max);
+    let k = web::bearing_coefficients(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    let kxx = js_sys::Reflect::get(&js_sys::Reflect::get(&k, &"k".into()).unwrap(), &0.into())
+        .and_then(|row| js_sys::Reflect::get(&row, &0.into()))
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    assert!(kxx.is_finite() && kxx != 0.0);
+    assert!(web::solve_bearing(c.0, c.1, c.2, c.3, c.4, 1.0, c.6, c.7, c.8, 72, 15).is_err());
+    let modes = web::modal_default_rig(3000.0, 3e6, 300.0, Some(30)).unwrap();
+    let arr = js_sys::Array::from(&modes);
+    assert_eq!(arr.length() as usize, web::MODES_RETURNED);
+    let whirl = js_sys::Reflect::get(&arr.get(0), &"whirl".into()).unwrap();
+    assert!(["forward", "backward", "mixed"].contains(&whirl.as_string().unwrap().as_str()));
+}
