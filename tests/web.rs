@@ -1,5 +1,5 @@
 //! Tests of the wasm facade, run under node by `wasm-pack test --node -- --test web`.
-//! Natively the same tests run as ordinary `#[test]`s through wasm-bindgen-test's macro.
+//! Under native `cargo test` the `wasm_bindgen_test` functions are not run: these tests run in wasm only.
 
 use rotorlab::web;
 use wasm_bindgen_test::wasm_bindgen_test;
