@@ -85,33 +85,54 @@ fn with_film_solver<T>(
     })
 }
 
-/// The bearing of `d` (m), `l` (m), radial clearance `c` (m), viscosity `mu` (Pa·s) on an
-/// `n_theta` × `n_z` grid (half-Sommerfeld), and the static journal state of eq. 5 from
-/// ε, attitude φ, inclination γ and its azimuth α (degrees); spin in rpm → rad/s.
-#[allow(clippy::too_many_arguments)]
-fn bearing_case(
-    d: f64,
-    l: f64,
-    c: f64,
-    mu: f64,
-    speed_rpm: f64,
-    eps: f64,
-    attitude_deg: f64,
-    tilt_deg: f64,
-    tilt_azimuth_deg: f64,
-    n_theta: u32,
-    n_z: u32,
-) -> Result<(Bearing, JournalState, f64), FilmError> {
-    let grid = Grid::new(n_theta as usize, n_z as usize);
-    let bearing = Bearing::new(d, l, c, mu)?.with_grid(grid);
-    bearing.validate()?;
-    let state = JournalState::from_polar(
-        eps,
-        attitude_deg.to_radians(),
-        tilt_deg.to_radians(),
-        tilt_azimuth_deg.to_radians(),
-    );
-    Ok((bearing, state, speed_rpm * std::f64::consts::TAU / 60.0))
+/// One bearing case as the page passes it: the bearing of diameter `d` (m), length `l` (m),
+/// radial clearance `c` (m), viscosity `mu` (Pa·s) on an `n_theta` × `n_z` grid
+/// (half-Sommerfeld), spinning at `speed_rpm`, with the static journal state of eq. 5 from ε,
+/// attitude φ, inclination γ and its azimuth α (degrees).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BearingCase {
+    /// Journal diameter D (m).
+    pub d: f64,
+    /// Bearing length L_b (m).
+    pub l: f64,
+    /// Radial clearance C (m).
+    pub c: f64,
+    /// Viscosity μ (Pa·s).
+    pub mu: f64,
+    /// Spin speed (rpm).
+    pub speed_rpm: f64,
+    /// Eccentricity ratio ε.
+    pub eps: f64,
+    /// Attitude φ (degrees).
+    pub attitude_deg: f64,
+    /// Inclination γ (degrees).
+    pub tilt_deg: f64,
+    /// Inclination azimuth α (degrees).
+    pub tilt_azimuth_deg: f64,
+    /// Circumferential grid nodes N_θ.
+    pub n_theta: u32,
+    /// Axial grid nodes N_z.
+    pub n_z: u32,
+}
+
+impl BearingCase {
+    /// The film bearing, the journal state and the spin in rad/s.
+    fn resolve(&self) -> Result<(Bearing, JournalState, f64), FilmError> {
+        let grid = Grid::new(self.n_theta as usize, self.n_z as usize);
+        let bearing = Bearing::new(self.d, self.l, self.c, self.mu)?.with_grid(grid);
+        bearing.validate()?;
+        let state = JournalState::from_polar(
+            self.eps,
+            self.attitude_deg.to_radians(),
+            self.tilt_deg.to_radians(),
+            self.tilt_azimuth_deg.to_radians(),
+        );
+        Ok((
+            bearing,
+            state,
+            self.speed_rpm * std::f64::consts::TAU / 60.0,
+        ))
+    }
 }
 
 /// What `solveBearing` returns to the page (SI units; angles in degrees).
@@ -142,33 +163,8 @@ impl From<&FilmSolution> for BearingResult {
 }
 
 /// Plain-Rust body of [`solve_bearing`].
-#[allow(clippy::too_many_arguments)]
-pub fn solve_bearing_result(
-    d: f64,
-    l: f64,
-    c: f64,
-    mu: f64,
-    speed_rpm: f64,
-    eps: f64,
-    attitude_deg: f64,
-    tilt_deg: f64,
-    tilt_azimuth_deg: f64,
-    n_theta: u32,
-    n_z: u32,
-) -> Result<BearingResult, FilmError> {
-    let (bearing, state, omega) = bearing_case(
-        d,
-        l,
-        c,
-        mu,
-        speed_rpm,
-        eps,
-        attitude_deg,
-        tilt_deg,
-        tilt_azimuth_deg,
-        n_theta,
-        n_z,
-    )?;
+pub fn solve_bearing_result(case: &BearingCase) -> Result<BearingResult, FilmError> {
+    let (bearing, state, omega) = case.resolve()?;
     with_film_solver(bearing, |s| s.solve(&state, omega).map(|r| (&r).into()))
 }
 
@@ -189,7 +185,7 @@ pub fn solve_bearing(
     n_theta: u32,
     n_z: u32,
 ) -> Result<JsValue, JsError> {
-    let r = solve_bearing_result(
+    let r = solve_bearing_result(&BearingCase {
         d,
         l,
         c,
@@ -201,7 +197,7 @@ pub fn solve_bearing(
         tilt_azimuth_deg,
         n_theta,
         n_z,
-    )?;
+    })?;
     Ok(serde_wasm_bindgen::to_value(&r)?)
 }
 
@@ -227,33 +223,8 @@ impl From<&DynamicCoefficients> for CoefficientsResult {
 }
 
 /// Plain-Rust body of [`bearing_coefficients`].
-#[allow(clippy::too_many_arguments)]
-pub fn bearing_coefficients_result(
-    d: f64,
-    l: f64,
-    c: f64,
-    mu: f64,
-    speed_rpm: f64,
-    eps: f64,
-    attitude_deg: f64,
-    tilt_deg: f64,
-    tilt_azimuth_deg: f64,
-    n_theta: u32,
-    n_z: u32,
-) -> Result<CoefficientsResult, FilmError> {
-    let (bearing, state, omega) = bearing_case(
-        d,
-        l,
-        c,
-        mu,
-        speed_rpm,
-        eps,
-        attitude_deg,
-        tilt_deg,
-        tilt_azimuth_deg,
-        n_theta,
-        n_z,
-    )?;
+pub fn bearing_coefficients_result(case: &BearingCase) -> Result<CoefficientsResult, FilmError> {
+    let (bearing, state, omega) = case.resolve()?;
     with_film_solver(bearing, |s| {
         s.coefficients(&state, omega).map(|(_, k)| (&k).into())
     })
@@ -276,7 +247,7 @@ pub fn bearing_coefficients(
     n_theta: u32,
     n_z: u32,
 ) -> Result<JsValue, JsError> {
-    let r = bearing_coefficients_result(
+    let r = bearing_coefficients_result(&BearingCase {
         d,
         l,
         c,
@@ -288,7 +259,7 @@ pub fn bearing_coefficients(
         tilt_azimuth_deg,
         n_theta,
         n_z,
-    )?;
+    })?;
     Ok(serde_wasm_bindgen::to_value(&r)?)
 }
 

@@ -61,7 +61,20 @@ fn rel(a: f64, b: f64) -> f64 {
 #[wasm_bindgen_test]
 fn solve_bearing_matches_the_native_solver() {
     let c = CASE;
-    let r = web::solve_bearing_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    let r = web::solve_bearing_result(&web::BearingCase {
+        d: c.0,
+        l: c.1,
+        c: c.2,
+        mu: c.3,
+        speed_rpm: c.4,
+        eps: c.5,
+        attitude_deg: c.6,
+        tilt_deg: c.7,
+        tilt_azimuth_deg: c.8,
+        n_theta: 72,
+        n_z: 15,
+    })
+    .unwrap();
     let (mut solver, state, omega) = native_case();
     let s = solver.solve(&state, omega).unwrap();
     // Same code, same inputs (the degree round trip perturbs angles by ~1 ulp): 1e-12.
@@ -85,8 +98,20 @@ fn solve_bearing_matches_the_native_solver() {
 #[wasm_bindgen_test]
 fn bearing_coefficients_match_the_native_solver() {
     let c = CASE;
-    let r = web::bearing_coefficients_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15)
-        .unwrap();
+    let r = web::bearing_coefficients_result(&web::BearingCase {
+        d: c.0,
+        l: c.1,
+        c: c.2,
+        mu: c.3,
+        speed_rpm: c.4,
+        eps: c.5,
+        attitude_deg: c.6,
+        tilt_deg: c.7,
+        tilt_azimuth_deg: c.8,
+        n_theta: 72,
+        n_z: 15,
+    })
+    .unwrap();
     let (mut solver, state, omega) = native_case();
     let (_, k) = solver.coefficients(&state, omega).unwrap();
     for i in 0..2 {
@@ -103,17 +128,49 @@ fn bearing_coefficients_match_the_native_solver() {
 fn bad_bearing_input_is_an_error_not_a_panic() {
     let c = CASE;
     // ε = 1: contact.
-    assert!(
-        web::solve_bearing_result(c.0, c.1, c.2, c.3, c.4, 1.0, c.6, c.7, c.8, 72, 15).is_err()
-    );
+    assert!(web::solve_bearing_result(&web::BearingCase {
+        d: c.0,
+        l: c.1,
+        c: c.2,
+        mu: c.3,
+        speed_rpm: c.4,
+        eps: 1.0,
+        attitude_deg: c.6,
+        tilt_deg: c.7,
+        tilt_azimuth_deg: c.8,
+        n_theta: 72,
+        n_z: 15
+    })
+    .is_err());
     // Negative clearance and a 1 × 1 grid.
-    assert!(
-        web::solve_bearing_result(c.0, c.1, -1.0, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).is_err()
-    );
-    assert!(
-        web::bearing_coefficients_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 1, 1)
-            .is_err()
-    );
+    assert!(web::solve_bearing_result(&web::BearingCase {
+        d: c.0,
+        l: c.1,
+        c: -1.0,
+        mu: c.3,
+        speed_rpm: c.4,
+        eps: c.5,
+        attitude_deg: c.6,
+        tilt_deg: c.7,
+        tilt_azimuth_deg: c.8,
+        n_theta: 72,
+        n_z: 15
+    })
+    .is_err());
+    assert!(web::bearing_coefficients_result(&web::BearingCase {
+        d: c.0,
+        l: c.1,
+        c: c.2,
+        mu: c.3,
+        speed_rpm: c.4,
+        eps: c.5,
+        attitude_deg: c.6,
+        tilt_deg: c.7,
+        tilt_azimuth_deg: c.8,
+        n_theta: 1,
+        n_z: 1
+    })
+    .is_err());
 }
 
 #[wasm_bindgen_test]
@@ -162,8 +219,20 @@ fn js_wrappers_return_objects_and_throw() {
         .unwrap()
         .as_f64()
         .unwrap();
-    let native =
-        web::solve_bearing_result(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    let native = web::solve_bearing_result(&web::BearingCase {
+        d: c.0,
+        l: c.1,
+        c: c.2,
+        mu: c.3,
+        speed_rpm: c.4,
+        eps: c.5,
+        attitude_deg: c.6,
+        tilt_deg: c.7,
+        tilt_azimuth_deg: c.8,
+        n_theta: 72,
+        n_z: 15,
+    })
+    .unwrap();
     assert_eq!(p_max, native.p_max);
     let k = web::bearing_coefficients(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
     let kxx = js_sys::Reflect::get(&js_sys::Reflect::get(&k, &"k".into()).unwrap(), &0.into())
