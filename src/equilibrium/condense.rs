@@ -1,4 +1,5 @@
-//! Static condensation of the linear shaft onto the journal DOFs.
+//! Static condensation of the linear shaft onto the journal DOFs, with load patterns (built on
+//! the rotor module's `Condensation`).
 //!
 //! The shaft is linear (small strain, eq. 3), so every interior DOF follows from the journal
 //! DOFs u_b and the external loads. With the DOFs split into journal ("b") and interior ("i")
@@ -34,60 +35,41 @@ pub struct Condensation {
 }
 
 impl Condensation {
-    /// Condenses `k` (n × n, symmetric) with load patterns `f` (n × m) onto `boundary`.
+    /// Condenses `k` (n × n, symmetric) with load patterns `f` (n × m) onto `boundary`, on top
+    /// of the rotor's static condensation ([`crate::rotor::Condensation`]): P and G are its
+    /// expansions of unit journal displacements and of each load pattern.
     pub fn new(
         k: &DMatrix<f64>,
         f: &DMatrix<f64>,
         boundary: &[usize],
     ) -> Result<Self, EquilibriumError> {
         let n = k.nrows();
-        if k.ncols() != n || f.nrows() != n {
+        if f.nrows() != n {
             return Err(EquilibriumError::Model(format!(
-                "stiffness is {}×{} and loads have {} rows",
-                k.nrows(),
-                k.ncols(),
+                "stiffness has {n} rows and loads have {}",
                 f.nrows()
             )));
         }
-        let mut is_b = vec![false; n];
-        for &d in boundary {
-            if d >= n || is_b[d] {
-                return Err(EquilibriumError::Model(format!(
-                    "journal DOF {d} is out of range or repeated"
-                )));
-            }
-            is_b[d] = true;
-        }
-        let interior: Vec<usize> = (0..n).filter(|&d| !is_b[d]).collect();
-        let (nb, ni, m) = (boundary.len(), interior.len(), f.ncols());
-
-        let k_ii = DMatrix::from_fn(ni, ni, |r, c| k[(interior[r], interior[c])]);
-        let k_ib = DMatrix::from_fn(ni, nb, |r, c| k[(interior[r], boundary[c])]);
-        let f_i = DMatrix::from_fn(ni, m, |r, c| f[(interior[r], c)]);
-        let chol = k_ii.cholesky().ok_or_else(|| {
-            EquilibriumError::Model(
-                "the shaft with its journal sections held is not positive definite".into(),
-            )
-        })?;
-        let x_ib = chol.solve(&k_ib); // K_ii⁻¹ K_ib
-        let x_if = chol.solve(&f_i); // K_ii⁻¹ f_i
-
+        let model = |e: crate::rotor::RotorError| EquilibriumError::Model(e.to_string());
+        let rc = crate::rotor::Condensation::new(k, boundary).map_err(model)?;
+        let (nb, m) = (boundary.len(), f.ncols());
         let mut p = DMatrix::zeros(n, nb);
+        let mut unit = DVector::zeros(nb);
+        let no_load = DVector::zeros(n);
+        for c in 0..nb {
+            unit[c] = 1.0;
+            p.set_column(c, &rc.expand(&unit, &no_load).map_err(model)?);
+            unit[c] = 0.0;
+        }
         let mut g = DMatrix::zeros(n, m);
-        for (c, &d) in boundary.iter().enumerate() {
-            p[(d, c)] = 1.0;
+        let mut f_c = DMatrix::zeros(nb, m);
+        let zero_b = DVector::zeros(nb);
+        for c in 0..m {
+            let f_k = f.column(c).into_owned();
+            g.set_column(c, &rc.expand(&zero_b, &f_k).map_err(model)?);
+            f_c.set_column(c, &rc.condense_load(&f_k).map_err(model)?);
         }
-        for (r, &d) in interior.iter().enumerate() {
-            for c in 0..nb {
-                p[(d, c)] = -x_ib[(r, c)];
-            }
-            for c in 0..m {
-                g[(d, c)] = x_if[(r, c)];
-            }
-        }
-        let k_c = p.transpose() * k * &p;
-        let k_c = 0.5 * (&k_c + k_c.transpose()); // symmetric up to round-off
-        let f_c = p.transpose() * f;
+        let k_c = 0.5 * (&rc.k_c + rc.k_c.transpose()); // symmetric up to round-off
         Ok(Self {
             boundary: boundary.to_vec(),
             k_c,
