@@ -14,6 +14,8 @@
 //!   (paper §2.2, eqs. 1–2, 15).
 //! * [`plot`] — the charts of the page and the study report, generic over plotters'
 //!   drawing backends (SVG natively, an HTML canvas in the page).
+//! * [`study`] — the paper's §3 study on a rig: data for Figs. 8–15 and the Markdown
+//!   report with SVG figures (`rotorlab study`).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
@@ -24,6 +26,7 @@ pub mod equilibrium;
 pub mod film;
 pub mod plot;
 pub mod rotor;
+pub mod study;
 pub mod web;
 
 /// The crate version, as built.

@@ -6,6 +6,7 @@ mod bearing;
 mod db;
 mod equilibrium;
 mod modal;
+mod study;
 
 #[derive(Parser)]
 #[command(
@@ -32,6 +33,8 @@ enum Command {
     Equilibrium(equilibrium::EquilibriumArgs),
     /// One journal bearing: film force, moments, p_max, h_min and the 8 coefficients.
     Bearing(bearing::BearingArgs),
+    /// The paper's §3 study on the default rig: Markdown report with SVG figures.
+    Study(study::StudyArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -47,5 +50,6 @@ pub fn run() -> i32 {
         Command::Modal(args) => modal::run(args),
         Command::Bearing(args) => bearing::run(&args),
         Command::Equilibrium(args) => equilibrium::run(&args),
+        Command::Study(args) => study::run(&args),
     }
 }

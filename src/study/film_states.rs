@@ -1,0 +1,183 @@
+//! Fig. 9: journal attitude, film thickness and pressure of one journal at prescribed values
+//! of its flexible-deformation index M_r (eq. 6), found by root finding in the end load.
+
+use serde::Serialize;
+
+use super::StudyError;
+use crate::equilibrium::{BearingState, EquilibriumState, PointOptions, Rig};
+use crate::film::JournalState;
+
+/// One state of Fig. 9.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FilmCase {
+    /// Target M_r.
+    pub target_m_r: f64,
+    /// Whether a state with |M_r − target| ≤ the tolerance was found.
+    pub reached: bool,
+    /// End load of the state shown, N (the load found, or the largest load solved).
+    pub load_n: f64,
+    /// Speed, rpm.
+    pub speed_rpm: f64,
+    /// Journal index.
+    pub journal: usize,
+    /// The journal's state (with its pressure field), at `load_n`.
+    pub bearing: BearingState,
+    /// θ nodes of the pressure field, degrees.
+    pub theta_deg: Vec<f64>,
+    /// Axial nodes, z − z_c in mm.
+    pub z_mm: Vec<f64>,
+    /// H(θ) at z* = −½, 0, +½ (eq. 7), on `theta_deg`.
+    pub film_stations: Vec<(f64, Vec<f64>)>,
+    /// Equilibria solved for this case.
+    pub evaluations: usize,
+}
+
+/// Continuation in load from `0` in steps of `step_n` (halved on failure down to
+/// `step_n / 64`) up to `max_load_n` until M_r of `journal` reaches `target`, then
+/// regula falsi (Illinois) in load to |ΔM_r| ≤ `tol`. Returns the case (with
+/// `reached == false` and the last solved state when the target lies beyond what
+/// converges) and the last continuation state for the next, larger target.
+#[allow(clippy::too_many_arguments)]
+pub fn find_m_r(
+    rig: &Rig,
+    journal: usize,
+    speed_rpm: f64,
+    target: f64,
+    start: Option<EquilibriumState>,
+    step_n: f64,
+    max_load_n: f64,
+    tol: f64,
+    opts: &PointOptions,
+) -> Result<(FilmCase, Option<EquilibriumState>), StudyError> {
+    if journal >= rig.system.journals() {
+        return Err(StudyError::Input(format!("no journal {journal}")));
+    }
+    let mut films = rig.films(speed_rpm)?;
+    let mut evaluations = 0;
+    let mut lo = match start {
+        Some(s) => s,
+        None => {
+            evaluations += 1;
+            rig.solve(&mut films, 0.0, speed_rpm, None, opts)?
+        }
+    };
+    let m = |s: &EquilibriumState| s.bearings[journal].m_r - target;
+    let mut hi: Option<EquilibriumState> = None;
+    let mut step = step_n;
+    while m(&lo) < 0.0 && hi.is_none() {
+        let f = (lo.load_n + step).min(max_load_n);
+        if f <= lo.load_n {
+            break;
+        }
+        evaluations += 1;
+        match rig.solve(&mut films, f, speed_rpm, Some(&lo), opts) {
+            Ok(s) if m(&s) >= 0.0 => hi = Some(s),
+            Ok(s) => lo = s,
+            Err(_) => {
+                step *= 0.5;
+                if step < step_n / 64.0 {
+                    break;
+                }
+            }
+        }
+    }
+    let continuation = lo.clone();
+    let found = match hi {
+        None if m(&lo).abs() <= tol => Some(lo.clone()),
+        None => None,
+        Some(mut hi) => {
+            let (mut glo, mut ghi) = (m(&lo), m(&hi));
+            let mut side = 0i32;
+            let mut best = if glo.abs() < ghi.abs() {
+                lo.clone()
+            } else {
+                hi.clone()
+            };
+            for _ in 0..60 {
+                if m(&best).abs() <= tol {
+                    break;
+                }
+                let (a, b) = (lo.load_n, hi.load_n);
+                let f = (a * ghi - b * glo) / (ghi - glo);
+                let f = if f > a && f < b { f } else { 0.5 * (a + b) };
+                evaluations += 1;
+                let s = rig.solve(&mut films, f, speed_rpm, Some(&lo), opts)?;
+                let gs = m(&s);
+                if gs.abs() < m(&best).abs() {
+                    best = s.clone();
+                }
+                if gs < 0.0 {
+                    lo = s;
+                    glo = gs;
+                    if side == -1 {
+                        ghi *= 0.5;
+                    }
+                    side = -1;
+                } else {
+                    hi = s;
+                    ghi = gs;
+                    if side == 1 {
+                        glo *= 0.5;
+                    }
+                    side = 1;
+                }
+            }
+            (m(&best).abs() <= tol).then_some(best)
+        }
+    };
+    let reached = found.is_some();
+    let shown = found.unwrap_or_else(|| continuation.clone());
+    // Re-solve the shown state with its pressure field.
+    let field_opts = PointOptions {
+        pressure_field: true,
+        ..opts.clone()
+    };
+    evaluations += 1;
+    let shown = rig.solve(
+        &mut films,
+        shown.load_n,
+        speed_rpm,
+        Some(&shown),
+        &field_opts,
+    )?;
+    let bearing = shown.bearings[journal].clone();
+    let solver = films.solver(journal);
+    let theta_deg: Vec<f64> = solver
+        .theta_nodes()
+        .iter()
+        .map(|t| t.to_degrees())
+        .collect();
+    let z_mm: Vec<f64> = solver.z_nodes_m().iter().map(|z| z * 1e3).collect();
+    let b = films.bearing(journal).clone();
+    let js = JournalState::from_polar(
+        bearing.eccentricity,
+        bearing.attitude_rad,
+        bearing.inclination_rad,
+        bearing.inclination_azimuth_rad,
+    );
+    let film_stations = [-0.5, 0.0, 0.5]
+        .iter()
+        .map(|&zs| {
+            let h = theta_deg
+                .iter()
+                .map(|t| js.film(&b, t.to_radians(), zs))
+                .collect();
+            (zs, h)
+        })
+        .collect();
+    Ok((
+        FilmCase {
+            target_m_r: target,
+            reached,
+            load_n: shown.load_n,
+            speed_rpm,
+            journal,
+            bearing,
+            theta_deg,
+            z_mm,
+            film_stations,
+            evaluations,
+        },
+        Some(continuation),
+    ))
+}

@@ -1,0 +1,872 @@
+//! The study as Markdown plus SVG figures, drawn with the plot functions of the page
+//! (`crate::plot`). Pure: returns strings; the CLI writes them.
+
+use std::fmt::Write as _;
+
+use super::paper;
+use super::support::{dimensionless, trace_k, LoadColumn};
+use super::{journal_index, Study, StudyError};
+use crate::plot::svg::{pressure_map_svg, render_svg_oversampled};
+use crate::plot::{
+    draw_film_thickness, draw_line_chart, FieldMarker, FilmStation, FilmThicknessData,
+    LineChartData, PressureMapData, Series, SeriesKind, Style,
+};
+
+/// One file of the report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// File name, e.g. `fig08_mr_vs_load.svg`.
+    pub file_name: String,
+    /// SVG text.
+    pub svg: String,
+}
+
+/// The rendered report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Report {
+    /// README.md text (links the figures by file name).
+    pub markdown: String,
+    /// The figures.
+    pub figures: Vec<Figure>,
+}
+
+/// Facts about the run that the pure study cannot know (command line, wall time).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RunInfo {
+    /// The command that produced the report.
+    pub command: String,
+    /// Wall time of the analyses, s.
+    pub elapsed_s: Option<f64>,
+    /// Machine description.
+    pub machine: String,
+}
+
+const OVERSAMPLE: u32 = 4;
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:.digits$}"),
+        _ => "—".into(),
+    }
+}
+
+fn fmt_pct(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:+.1} %"),
+        _ => "—".into(),
+    }
+}
+
+fn sci(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.3e}")
+    } else {
+        "—".into()
+    }
+}
+
+/// A grid of line charts (`cols` per row, each `width × height` px) in one SVG: every panel
+/// is rendered on its own (the plot layer positions text in absolute device pixels, so the
+/// panels are not drawn into split sub-areas) and nested as an `<svg x y>` element.
+fn panels_svg(
+    width: u32,
+    height: u32,
+    cols: usize,
+    charts: &[LineChartData],
+) -> Result<String, StudyError> {
+    let style = Style::default();
+    let cols = cols.max(1);
+    let rows = charts.len().div_ceil(cols);
+    let (tw, th) = (width * cols as u32, height * rows as u32);
+    let mut out = format!(
+        "<svg width=\"{tw}\" height=\"{th}\" viewBox=\"0 0 {tw} {th}\" xmlns=\"http://www.w3.org/2000/svg\">\n"
+    );
+    for (k, chart) in charts.iter().enumerate() {
+        let (svg, _) = render_svg_oversampled(width, height, OVERSAMPLE, &style, |area, st| {
+            match draw_line_chart(area, chart, st) {
+                Ok(_) | Err(crate::plot::PlotError::NoData(_)) => Ok(()),
+                Err(e) => Err(e),
+            }
+        })?;
+        let (x, y) = ((k % cols) as u32 * width, (k / cols) as u32 * height);
+        out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"{x}\" y=\"{y}\" "), 1));
+        out.push('\n');
+    }
+    out.push_str("</svg>\n");
+    Ok(out)
+}
+
+fn line(title: &str, x: &str, y: &str, series: Vec<Series>, log_y: bool) -> LineChartData {
+    LineChartData {
+        title: title.into(),
+        x_label: x.into(),
+        y_label: y.into(),
+        series,
+        markers: vec![],
+        log_y,
+        y_from_zero: false,
+    }
+}
+
+fn fig8(study: &Study) -> Result<Figure, StudyError> {
+    let charts: Vec<LineChartData> = study
+        .journals
+        .iter()
+        .enumerate()
+        .map(|(b, name)| {
+            let series = study
+                .fig8
+                .iter()
+                .map(|c| Series {
+                    label: format!("{:.0} rpm", c.speed_rpm),
+                    points: c.series(b, |r| r.m_r),
+                    kind: SeriesKind::LineAndPoints,
+                })
+                .collect();
+            line(
+                &format!("{name}: M_r versus end load"),
+                "end load F (N)",
+                &format!("M_r (λ = {})", study.lambda),
+                series,
+                false,
+            )
+        })
+        .collect();
+    Ok(Figure {
+        file_name: "fig08_mr_vs_load.svg".into(),
+        svg: panels_svg(500, 350, 2, &charts)?,
+    })
+}
+
+fn coefficient_figure(study: &Study, damping: bool) -> Result<Figure, StudyError> {
+    let col = &study.coefficients;
+    let sym = if damping { "C̄" } else { "K̄" };
+    let names = ["xx", "xy", "yx", "yy"];
+    let charts: Vec<LineChartData> = study
+        .journals
+        .iter()
+        .enumerate()
+        .map(|(b, name)| {
+            let bearing = &col_bearing(study, b);
+            let series = names
+                .iter()
+                .enumerate()
+                .map(|(k, n)| Series {
+                    label: format!("{sym}_{n}"),
+                    points: col
+                        .loads_n
+                        .iter()
+                        .enumerate()
+                        .filter_map(|(i, _)| col.at(i, b))
+                        .map(|r| {
+                            let (kk, cc) = dimensionless(r, bearing, col.speed_rpm);
+                            let m = if damping { cc } else { kk };
+                            (r.m_r, m[k / 2][k % 2])
+                        })
+                        .collect(),
+                    kind: SeriesKind::LineAndPoints,
+                })
+                .collect();
+            line(
+                &format!("{name} at {:.0} rpm", col.speed_rpm),
+                "M_r",
+                &format!("{sym}_ij"),
+                series,
+                false,
+            )
+        })
+        .collect();
+    Ok(Figure {
+        file_name: if damping {
+            "fig11_damping_vs_mr.svg".into()
+        } else {
+            "fig10_stiffness_vs_mr.svg".into()
+        },
+        svg: panels_svg(500, 350, 2, &charts)?,
+    })
+}
+
+/// The film bearing of journal `b` (for the non-dimensionalisation); stored in the study
+/// through the equilibrium column's bearing data.
+fn col_bearing(study: &Study, b: usize) -> crate::film::Bearing {
+    study.bearings[b].clone()
+}
+
+fn fig9(study: &Study) -> Result<Vec<Figure>, StudyError> {
+    let mut out = Vec::new();
+    let style = Style::default();
+    for case in &study.fig9 {
+        let tag = format!("{:02.0}", case.target_m_r * 10.0);
+        let b = &case.bearing;
+        let Some(p) = &b.pressure_pa else { continue };
+        let (nt, nz) = (case.theta_deg.len(), case.z_mm.len());
+        // Solver layout: p[iθ · N_z + iz]; the chart's: values[iz · N_θ + iθ].
+        let mut values = vec![0.0; nt * nz];
+        for it in 0..nt {
+            for iz in 0..nz {
+                values[iz * nt + it] = p[it * nz + iz] / 1e6;
+            }
+        }
+        let l_mm = case.z_mm[nz - 1] - case.z_mm[0];
+        let h_min_theta = {
+            // θ and z of the minimum of H over the stations' grid.
+            let mut best = (f64::INFINITY, 0.0, 0.0);
+            for (zs, h) in &case.film_stations {
+                for (t, v) in case.theta_deg.iter().zip(h) {
+                    if *v < best.0 {
+                        best = (*v, *t, *zs);
+                    }
+                }
+            }
+            best
+        };
+        let title = format!(
+            "{} pressure, M_r = {:.3} (F = {:.1} N, {:.0} rpm)",
+            study.journals[case.journal], b.m_r, case.load_n, case.speed_rpm
+        );
+        let data = PressureMapData {
+            title,
+            theta_deg: case.theta_deg.clone(),
+            z: case.z_mm.clone(),
+            z_symbol: "z − z_c".into(),
+            z_unit: "mm".into(),
+            values,
+            value_symbol: "p".into(),
+            value_unit: "MPa".into(),
+            p_max: None,
+            h_min: Some(FieldMarker {
+                theta_deg: h_min_theta.1,
+                z: h_min_theta.2 * l_mm,
+                value: b.film_min_m * 1e6,
+                label: format!("h_min = {:.2} µm", b.film_min_m * 1e6),
+            }),
+        };
+        let (svg, _) = pressure_map_svg(&data, 640, 420, &style, OVERSAMPLE)?;
+        out.push(Figure {
+            file_name: format!("fig09_mr{tag}_pressure.svg"),
+            svg,
+        });
+        let film = FilmThicknessData {
+            title: format!(
+                "{} film thickness, M_r = {:.3}",
+                study.journals[case.journal], b.m_r
+            ),
+            theta_deg: case.theta_deg.clone(),
+            h_label: "H = h/C".into(),
+            stations: case
+                .film_stations
+                .iter()
+                .map(|(zs, h)| FilmStation {
+                    label: format!("z* = {zs:+.1}"),
+                    h: h.clone(),
+                })
+                .collect(),
+            h_min: Some(FieldMarker {
+                theta_deg: h_min_theta.1,
+                z: h_min_theta.2,
+                value: h_min_theta.0,
+                label: format!("H_min = {:.3}", h_min_theta.0),
+            }),
+        };
+        let (svg, _) = render_svg_oversampled(640, 360, OVERSAMPLE, &style, |a, st| {
+            draw_film_thickness(a, &film, st)
+        })?;
+        out.push(Figure {
+            file_name: format!("fig09_mr{tag}_film.svg"),
+            svg,
+        });
+    }
+    Ok(out)
+}
+
+fn fig12(study: &Study, col: &LoadColumn) -> Result<Figure, StudyError> {
+    let traces: Vec<Series> = study
+        .journals
+        .iter()
+        .enumerate()
+        .map(|(b, n)| Series {
+            label: format!("T_r(K) {n}"),
+            points: col.series(b, trace_k),
+            kind: SeriesKind::LineAndPoints,
+        })
+        .collect();
+    let (j2, j3, j4) = (
+        journal_index(&study.journals, "J2"),
+        journal_index(&study.journals, "J3"),
+        journal_index(&study.journals, "J4"),
+    );
+    let mut ratios = Vec::new();
+    if let (Some(j2), Some(j3), Some(j4)) = (j2, j3, j4) {
+        for (other, name) in [(j2, "J2"), (j3, "J3")] {
+            let pts = col
+                .loads_n
+                .iter()
+                .enumerate()
+                .filter_map(|(i, &f)| {
+                    Some((f, trace_k(col.at(i, j4)?) / trace_k(col.at(i, other)?)))
+                })
+                .collect();
+            ratios.push(Series {
+                label: format!("T_r(K4)/T_r(K{})", &name[1..]),
+                points: pts,
+                kind: SeriesKind::LineAndPoints,
+            });
+        }
+    }
+    let charts = [
+        line(
+            &format!("(a) T_r(K_i) at {:.1} rpm", col.speed_rpm),
+            "end load F (N)",
+            "T_r(K) (N/m)",
+            traces,
+            true,
+        ),
+        line(
+            "(b) support-stiffness ratios",
+            "end load F (N)",
+            "ratio (–)",
+            ratios,
+            false,
+        ),
+    ];
+    Ok(Figure {
+        file_name: "fig12_trace_and_ratios.svg".into(),
+        svg: panels_svg(550, 420, 2, &charts)?,
+    })
+}
+
+/// Renders the report.
+pub fn render(study: &Study, info: &RunInfo) -> Result<Report, StudyError> {
+    let mut figures = vec![fig8(study)?];
+    figures.extend(fig9(study)?);
+    figures.push(coefficient_figure(study, false)?);
+    figures.push(coefficient_figure(study, true)?);
+    if let Some(col) = &study.fig12 {
+        figures.push(fig12(study, col)?);
+    }
+    let markdown = markdown(study, info);
+    Ok(Report { markdown, figures })
+}
+
+fn img(md: &mut String, file: &str, alt: &str) {
+    let _ = writeln!(md, "![{alt}]({file})\n");
+}
+
+#[allow(clippy::too_many_lines)]
+fn markdown(s: &Study, info: &RunInfo) -> String {
+    let mut md = String::new();
+    let nb = s.journals.len();
+    let jn = |n: &str| journal_index(&s.journals, n);
+    let _ = writeln!(
+        md,
+        "# The paper's study on the default rig{}\n",
+        if s.quick { " (quick run)" } else { "" }
+    );
+    let _ = writeln!(
+        md,
+        "Generated by `{}`{}. Every number and figure below is computed by rotorlab's own \
+         code (src/study/) on the default rig of docs/rig.md; the figures are drawn by the \
+         page's plot functions (src/plot/). The paper's values are those it publishes for \
+         its own rig, whose geometry it does not publish, so agreement is expected in trends \
+         and orderings, not in magnitudes (see [Differences](#differences-and-why)).\n",
+        if info.command.is_empty() {
+            "rotorlab study"
+        } else {
+            &info.command
+        },
+        match info.elapsed_s {
+            Some(t) => format!(
+                " in {t:.1} s of wall time{}",
+                if info.machine.is_empty() {
+                    String::new()
+                } else {
+                    format!(" on {}", info.machine)
+                }
+            ),
+            None => String::new(),
+        }
+    );
+    let _ = writeln!(
+        md,
+        "Settings: λ = {} in M_r (eq. 6), end loads {}–{} N in {} steps, {} coupled \
+         equilibria solved for the figures (plus the database).\n",
+        s.lambda,
+        s.coefficients.loads_n.first().copied().unwrap_or(f64::NAN),
+        s.coefficients.loads_n.last().copied().unwrap_or(f64::NAN),
+        s.coefficients.loads_n.len(),
+        s.equilibria_solved
+    );
+
+    // ---- Fig. 8
+    let _ = writeln!(md, "## 1. Support redistribution under end load (§3.1)\n");
+    let _ = writeln!(md, "### Fig. 8 — M_r versus end load at several speeds\n");
+    img(
+        &mut md,
+        "fig08_mr_vs_load.svg",
+        "Fig. 8: M_r of J1–J4 versus end load",
+    );
+    let _ = write!(md, "| speed (rpm) | F (N) |");
+    for n in &s.journals {
+        let _ = write!(md, " M_r {n} |");
+    }
+    let _ = writeln!(md);
+    let _ = writeln!(md, "|---:|---:|{}", "---:|".repeat(nb));
+    for c in &s.fig8 {
+        let last = c.loads_n.len() - 1;
+        for i in [0, last] {
+            let _ = write!(md, "| {:.0} | {:.0} |", c.speed_rpm, c.loads_n[i]);
+            for b in 0..nb {
+                let _ = write!(md, " {} |", fmt_opt(c.at(i, b).map(|r| r.m_r), 4));
+            }
+            let _ = writeln!(md);
+        }
+    }
+    let _ = writeln!(md);
+    let _ = write!(md, "Change of M_r from the first to the last load:");
+    for c in &s.fig8 {
+        let _ = write!(md, " {:.0} rpm:", c.speed_rpm);
+        for (b, n) in s.journals.iter().enumerate() {
+            let _ = write!(md, " {n} {}", fmt_pct(c.change_pct(b, |r| r.m_r)));
+        }
+        let _ = write!(md, ";");
+    }
+    let _ = writeln!(md, "\n");
+    if let Some(r) = &s.database.m_r_ranges {
+        let _ = writeln!(
+            md,
+            "Over the {} speeds of the database (0 → {} N): M_r(J4) rises by {:.1}–{:.1} % \
+             (paper: {:.1}–{:.1} %); at {} N, M_r(J4)/M_r(J1) = {:.2}–{:.2} (paper {:.2}–{:.2}) \
+             and M_r(J4)/M_r(J3) = {:.2}–{:.2} (paper {:.2}–{:.2}).\n",
+            r.n_speeds,
+            r.load_n,
+            r.j4_increase_pct.0,
+            r.j4_increase_pct.1,
+            paper::M_R_J4_INCREASE_PCT.0,
+            paper::M_R_J4_INCREASE_PCT.1,
+            r.load_n,
+            r.ratio_j4_j1.0,
+            r.ratio_j4_j1.1,
+            paper::M_R_RATIO_J4_J1_25N.0,
+            paper::M_R_RATIO_J4_J1_25N.1,
+            r.ratio_j4_j3.0,
+            r.ratio_j4_j3.1,
+            paper::M_R_RATIO_J4_J3_25N.0,
+            paper::M_R_RATIO_J4_J3_25N.1,
+        );
+    }
+
+    // ---- Fig. 9
+    let _ = writeln!(
+        md,
+        "### Fig. 9 — film and pressure of J4 at M_r ≈ 0.3, 0.6, 0.9\n"
+    );
+    let _ = writeln!(
+        md,
+        "Each state is found by root finding in the end load (continuation from F = 0, then \
+         regula falsi on M_r(J4) − target) at {:.0} rpm. On this rig J4 needs loads beyond the \
+         database's 0–30 N to reach the larger targets (the paper does not state the load or \
+         speed of its Fig. 9 states).\n",
+        s.fig9.first().map_or(f64::NAN, |c| c.speed_rpm)
+    );
+    let _ = writeln!(
+        md,
+        "| target M_r | found | F (N) | M_r | ε | γ (°) | q_r | h_min (µm) | p_max (MPa) | K_xy (N/m) |"
+    );
+    let _ = writeln!(md, "|---:|:---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for (c, kxy) in s.fig9.iter().zip(&s.fig9_kxy_j4) {
+        let b = &c.bearing;
+        let _ = writeln!(
+            md,
+            "| {:.1} | {} | {:.2} | {:.4} | {:.4} | {:.5} | {:.4} | {:.2} | {:.3} | {} |",
+            c.target_m_r,
+            if c.reached {
+                "yes"
+            } else {
+                "no (largest converged load)"
+            },
+            c.load_n,
+            b.m_r,
+            b.eccentricity,
+            b.inclination_rad.to_degrees(),
+            b.q_r,
+            b.film_min_m * 1e6,
+            b.pressure_max_pa / 1e6,
+            sci(*kxy)
+        );
+    }
+    let _ = writeln!(md);
+    for c in &s.fig9 {
+        let tag = format!("{:02.0}", c.target_m_r * 10.0);
+        if c.bearing.pressure_pa.is_some() {
+            img(
+                &mut md,
+                &format!("fig09_mr{tag}_pressure.svg"),
+                &format!("Fig. 9: J4 pressure at M_r ≈ {}", c.target_m_r),
+            );
+            img(
+                &mut md,
+                &format!("fig09_mr{tag}_film.svg"),
+                &format!("Fig. 9: J4 film thickness at M_r ≈ {}", c.target_m_r),
+            );
+        }
+    }
+    let _ = writeln!(
+        md,
+        "As in the paper, the nearly parallel journal at small M_r has an axially almost \
+         uniform film; as M_r grows the inclination term makes the film axially asymmetric, \
+         h_min falls and moves to a bearing edge, and the pressure peak grows and localises.\n"
+    );
+
+    // ---- Figs. 10–11
+    let tc = &s.trace_changes;
+    let _ = writeln!(
+        md,
+        "### Figs. 10–11 — non-dimensional K and C versus M_r at {:.0} rpm\n",
+        tc.speed_rpm
+    );
+    let _ = writeln!(
+        md,
+        "K̄_ij = K_ij C / F₀ and C̄_ij = C_ij Ω C / F₀ with F₀ = μ Ω R L (R/C)² (fixed at a \
+         given speed, so the percentage changes equal those of the dimensional traces). Each \
+         panel plots one journal against its own M_r.\n"
+    );
+    img(
+        &mut md,
+        "fig10_stiffness_vs_mr.svg",
+        "Fig. 10: non-dimensional stiffness versus M_r",
+    );
+    img(
+        &mut md,
+        "fig11_damping_vs_mr.svg",
+        "Fig. 11: non-dimensional damping versus M_r",
+    );
+    let _ = writeln!(
+        md,
+        "Percentage change of the traces from F = {} to {} N at {:.0} rpm:\n",
+        tc.loads_n.0, tc.loads_n.1, tc.speed_rpm
+    );
+    let _ = writeln!(
+        md,
+        "| journal | T_r(K) ours | T_r(K) paper | T_r(C) ours | T_r(C) paper | M_r ours |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|");
+    for (b, n) in s.journals.iter().enumerate() {
+        let (pk, pc) = match n.as_str() {
+            "J4" => (
+                format!("{:+.1} %", paper::TR_K_J4_PCT),
+                format!("{:+.1} %", paper::TR_C_J4_PCT),
+            ),
+            "J3" => (
+                format!("{:+.1} %", paper::TR_K_J3_PCT),
+                format!("{:+.1} %", paper::TR_C_J3_PCT),
+            ),
+            _ => ("\"limited\"".into(), "\"limited\"".into()),
+        };
+        let _ = writeln!(
+            md,
+            "| {n} | {} | {pk} | {} | {pc} | {} |",
+            fmt_pct(tc.tr_k_pct[b]),
+            fmt_pct(tc.tr_c_pct[b]),
+            fmt_pct(tc.m_r_pct[b])
+        );
+    }
+    let _ = writeln!(md);
+    let _ =
+        writeln!(
+        md,
+        "K_xy of J4 changes sign along the {:.0} rpm column at M_r = {} (paper: near M_r = {}). \
+         K_xy of J4 at the Fig. 9 states: {}.\n",
+        tc.speed_rpm,
+        if s.kxy_sign_changes_j4.is_empty() {
+            "— (no sign change within the load range)".to_string()
+        } else {
+            s.kxy_sign_changes_j4.iter().map(|m| format!("{m:.3}")).collect::<Vec<_>>().join(", ")
+        },
+        paper::KXY_SIGN_REVERSAL_M_R,
+        s.fig9
+            .iter()
+            .zip(&s.fig9_kxy_j4)
+            .map(|(c, k)| format!("{} at M_r {:.3}", sci(*k), c.bearing.m_r))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+
+    // ---- Fig. 12
+    let _ = writeln!(md, "### Fig. 12 — T_r(K_i) and the support-stiffness ratios at the first synchronous critical speed\n");
+    match (&s.critical, &s.fig12) {
+        (Some(c), Some(col)) => {
+            let _ = writeln!(
+                md,
+                "First synchronous critical speed at F = {} N: the lowest speed at which a mode \
+                 of eq. 15 — with the journals' full K_oil, C_oil from the coupled equilibrium \
+                 at each trial speed — crosses the 1X line from above (Illinois root finding, \
+                 {} evaluations): **{:.1} rpm** ({:.2} Hz, {:?} whirl, ζ = {:.3}; \
+                 |f − Ω/60|/(Ω/60) = {:.1e}). Below it, {} lightly damped modes run at about \
+                 half the spin frequency (the films' oil-whirl modes) and never cross 1X. The \
+                 paper's is {} rpm; ours lies {} the database's speed range, so this column \
+                 is solved with live equilibria.\n",
+                c.load_n,
+                c.evaluations,
+                c.speed_rpm,
+                c.freq_hz,
+                c.whirl,
+                c.damping_ratio,
+                c.residual_rel,
+                c.sub_synchronous_below,
+                paper::FIG12_SPEED_RPM,
+                if c.speed_rpm > s.database.ranges.1 .1 || c.speed_rpm < s.database.ranges.1 .0 {
+                    "outside"
+                } else {
+                    "inside"
+                }
+            );
+            img(
+                &mut md,
+                "fig12_trace_and_ratios.svg",
+                "Fig. 12: T_r(K_i) and ratios",
+            );
+            let last = col.loads_n.len() - 1;
+            let _ = writeln!(
+                md,
+                "| journal | T_r(K) at {} N (N/m) | at {} N (N/m) | change ours | change paper |",
+                col.loads_n[0], col.loads_n[last]
+            );
+            let _ = writeln!(md, "|---|---:|---:|---:|---:|");
+            for (b, n) in s.journals.iter().enumerate() {
+                let a = col.at(0, b).map(trace_k);
+                let z = col.at(last, b).map(trace_k);
+                let paper_change = match n.as_str() {
+                    "J1" => format!("{:+.1} %", paper::FIG12_TR_K_PCT[0]),
+                    "J2" => format!("{:+.1} %", paper::FIG12_TR_K_PCT[1]),
+                    "J3" => format!("{:+.1} %", paper::FIG12_TR_K_PCT[2]),
+                    "J4" => format!(
+                        "×{:.1} ({:.2e} → {:.2e})",
+                        paper::FIG12_TR_K4_FACTOR,
+                        paper::FIG12_TR_K4.0,
+                        paper::FIG12_TR_K4.1
+                    ),
+                    _ => "—".into(),
+                };
+                let ours = match (a, z) {
+                    (Some(a), Some(z)) if n == "J4" => format!("×{:.2}", z / a),
+                    (Some(a), Some(z)) => format!("{:+.1} %", 100.0 * (z - a) / a),
+                    _ => "—".into(),
+                };
+                let _ = writeln!(
+                    md,
+                    "| {n} | {} | {} | {ours} | {paper_change} |",
+                    a.map_or("—".into(), sci),
+                    z.map_or("—".into(), sci)
+                );
+            }
+            let _ = writeln!(md);
+            if let (Some(j2), Some(j3), Some(j4)) = (jn("J2"), jn("J3"), jn("J4")) {
+                let r = |i: usize, o: usize| Some(trace_k(col.at(i, j4)?) / trace_k(col.at(i, o)?));
+                let _ = writeln!(
+                    md,
+                    "T_r(K4)/T_r(K2): {} → {} (paper {} → {}); T_r(K4)/T_r(K3): {} → {} (paper → {}).\n",
+                    fmt_opt(r(0, j2), 3),
+                    fmt_opt(r(last, j2), 3),
+                    paper::FIG12_RATIOS.0,
+                    paper::FIG12_RATIOS.1,
+                    fmt_opt(r(0, j3), 3),
+                    fmt_opt(r(last, j3), 3),
+                    paper::FIG12_RATIOS.2
+                );
+            }
+        }
+        _ => {
+            let _ = writeln!(
+                md,
+                "No synchronous crossing of the lowest mode was found in the search range, so \
+                 Fig. 12 is not drawn.\n"
+            );
+        }
+    }
+
+    // ---- Dynamics
+    let _ = writeln!(md, "## 2. Branch-dependent modal consequences (§3.2)\n");
+    let _ = writeln!(
+        md,
+        "### Figs. 13–15 — Campbell diagrams, mode shapes, participation\n"
+    );
+    let _ = writeln!(
+        md,
+        "**Not yet available.** These need the continuous branch tracking over load by cMAC \
+         (eq. 18) and the participation measures of `rotorlab::dynamics`, which was not on \
+         main when this report was generated. No number is given here rather than an \
+         unchecked one; the table below lists the paper's values with ours left open.\n"
+    );
+
+    // ---- Headline table
+    let _ = writeln!(md, "## 3. Headline numbers side by side\n");
+    let _ = writeln!(md, "| quantity | paper | rotorlab (default rig) |");
+    let _ = writeln!(md, "|---|---:|---:|");
+    if let Some(j4) = jn("J4") {
+        let _ = writeln!(
+            md,
+            "| T_r(K) change of J4, {:.0} rpm, {}→{} N | {:+.1} % | {} |",
+            tc.speed_rpm,
+            tc.loads_n.0,
+            tc.loads_n.1,
+            paper::TR_K_J4_PCT,
+            fmt_pct(tc.tr_k_pct[j4])
+        );
+        let _ = writeln!(
+            md,
+            "| T_r(C) change of J4 | {:+.1} % | {} |",
+            paper::TR_C_J4_PCT,
+            fmt_pct(tc.tr_c_pct[j4])
+        );
+    }
+    if let Some(j3) = jn("J3") {
+        let _ = writeln!(
+            md,
+            "| T_r(K) change of J3 | {:+.1} % | {} |",
+            paper::TR_K_J3_PCT,
+            fmt_pct(tc.tr_k_pct[j3])
+        );
+        let _ = writeln!(
+            md,
+            "| T_r(C) change of J3 | {:+.1} % | {} |",
+            paper::TR_C_J3_PCT,
+            fmt_pct(tc.tr_c_pct[j3])
+        );
+    }
+    for n in ["J1", "J2"] {
+        if let Some(b) = jn(n) {
+            let _ = writeln!(
+                md,
+                "| T_r(K), T_r(C) change of {n} | \"limited\" | {}, {} |",
+                fmt_pct(tc.tr_k_pct[b]),
+                fmt_pct(tc.tr_c_pct[b])
+            );
+        }
+    }
+    if let (Some(c), Some(col), Some(j4)) = (&s.critical, &s.fig12, jn("J4")) {
+        let last = col.loads_n.len() - 1;
+        let f = col
+            .at(0, j4)
+            .zip(col.at(last, j4))
+            .map(|(a, z)| trace_k(z) / trace_k(a));
+        let _ = writeln!(
+            md,
+            "| T_r(K4) growth at the first critical speed | ×{:.1} at {} rpm | ×{} at {:.1} rpm |",
+            paper::FIG12_TR_K4_FACTOR,
+            paper::FIG12_SPEED_RPM,
+            fmt_opt(f, 2),
+            c.speed_rpm
+        );
+    }
+    let pending = "not yet available";
+    let labels = ["FW", "BW", "H1", "H2"];
+    for (k, l) in labels.iter().enumerate() {
+        let _ = writeln!(
+            md,
+            "| {l} critical-speed change, low → high deformation | {:+.5} % | {pending} |",
+            paper::CRITICAL_CHANGE_PCT[k]
+        );
+    }
+    let _ = writeln!(
+        md,
+        "| min adjacent cMAC (FW, BW) | {}, {} | {pending} |",
+        paper::MIN_ADJACENT_CMAC.0,
+        paper::MIN_ADJACENT_CMAC.1
+    );
+    let _ = writeln!(
+        md,
+        "| max inter-branch cMAC | {} | {pending} |",
+        paper::MAX_INTER_BRANCH_CMAC
+    );
+    let _ = writeln!(md, "| H2 participation (stiffness, displacement), low deformation | {} %, {} % (×{}, ×{} FW) | {pending} |", paper::H2_PARTICIPATION_PCT.0, paper::H2_PARTICIPATION_PCT.1, paper::H2_OVER_FW_PARTICIPATION.0, paper::H2_OVER_FW_PARTICIPATION.1);
+    let d = &s.database;
+    let _ = writeln!(
+        md,
+        "| λ_RMS (95 % cluster-bootstrap CI) | {} ({}–{}) | {} |",
+        paper::LAMBDA_RMS.0,
+        paper::LAMBDA_RMS.1,
+        paper::LAMBDA_RMS.2,
+        match &d.lambda {
+            Some(l) => format!(
+                "{:.4} ({:.4}–{:.4}), {} samples",
+                l.lambda, l.ci_low, l.ci_high, l.n_samples
+            ),
+            None => "—".into(),
+        }
+    );
+    let _ = writeln!(
+        md,
+        "| converged fraction | {:.2} % ({} of {}) | {:.2} % ({} of {}) |",
+        100.0 * paper::CONVERGED.0 as f64 / paper::CONVERGED.1 as f64,
+        paper::CONVERGED.0,
+        paper::CONVERGED.1,
+        100.0 * d.converged as f64 / d.states as f64,
+        d.converged,
+        d.states
+    );
+    let _ = writeln!(
+        md,
+        "| largest journal inclination over the database | {}° | {:.5}° |",
+        paper::MAX_INCLINATION_DEG,
+        d.max_inclination_deg
+    );
+    let _ = writeln!(md);
+    let _ = writeln!(
+        md,
+        "Database: {} — {} loads × {} speeds, F {}–{} N, {}–{} rpm.\n",
+        d.source, d.grid.0, d.grid.1, d.ranges.0 .0, d.ranges.0 .1, d.ranges.1 .0, d.ranges.1 .1
+    );
+
+    // ---- Differences
+    let _ = writeln!(md, "## Differences and why\n");
+    let _ = writeln!(
+        md,
+        "* **The rig is not the paper's.** The paper publishes neither shaft nor disk nor \
+         bearing dimensions. rotorlab's default rig (docs/rig.md: Ø18 mm steel shaft, three \
+         disks 1.2/0.6/1.2 kg, four L/D = 1 journals with C = 45 µm, μ = 10 mPa·s, an overhang \
+         carrying the end load) was chosen so that M_r(J4) rises by several hundred per cent \
+         over 0–25 N as in Fig. 8. Its journals stay in the thick-film regime over 0–30 N \
+         (J4 reaches ε ≈ 0.27 at 3000 rpm), so J4's stiffness trace grows a few times, not \
+         ×47: the paper's rig evidently runs J4 into a thin film. The direction and the \
+         support ordering of the redistribution (J4 strengthens, J3 weakens most, J1 weakens \
+         slightly, J2 changes little) are reproduced; magnitudes are not.\n\
+         * **Fig. 9's states** need loads beyond 30 N on this rig (table above), because the \
+         default rig's J4 is lightly loaded. The qualitative picture (axial asymmetry, h_min \
+         at an edge, localised peak) does not depend on that.\n\
+         * **The first critical speed** differs from the paper's 2884 rpm because the rotor \
+         differs; Fig. 12 is evaluated at ours.\n\
+         * **λ_RMS and the converged fraction** are statistics of a database and depend on its \
+         rig and grid: the paper's 301 × 701 grid over a rig whose J4 reaches thin films had \
+         5 % failures; on the default rig every state of 0–30 N × 1000–8000 rpm converges, and \
+         λ_RMS reflects that eccentricity dominates inclination on this rig.\n\
+         * **The modal tables** (Figs. 13–15) are open until the dynamics module lands.\n"
+    );
+
+    // ---- Validation
+    let _ = writeln!(md, "## Validation against the literature\n");
+    let _ = writeln!(
+        md,
+        "Rows marked \"recomputed\" were computed for this report with the film solver's \
+         public API; the others are measured by the named tests and recorded, with their \
+         tolerances, in docs/validation.md.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| case | reference | reference value | rotorlab | deviation | source |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---|---|");
+    for r in &s.validation {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} |",
+            r.case,
+            r.reference,
+            r.reference_value,
+            r.ours,
+            r.error,
+            if r.recomputed { "recomputed" } else { "quoted" }
+        );
+    }
+    let _ = writeln!(md);
+    md
+}

@@ -1,0 +1,160 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! The quick study (`rotorlab study --quick`) on the default rig: the paper's qualitative
+//! claims (issue 9; tolerances in docs/validation.md, "Study").
+
+use rotorlab::equilibrium::Rig;
+use rotorlab::study::{self, report, support, Study, StudyOptions};
+use std::sync::OnceLock;
+
+fn quick() -> &'static Study {
+    static S: OnceLock<Study> = OnceLock::new();
+    S.get_or_init(|| {
+        let rig = Rig::default_rig().unwrap();
+        study::run(&rig, None, &StudyOptions::quick(), &mut |_| {}).unwrap()
+    })
+}
+
+fn j(s: &Study, name: &str) -> usize {
+    study::journal_index(&s.journals, name).unwrap()
+}
+
+#[test]
+fn every_state_of_the_quick_grid_converges() {
+    let s = quick();
+    for c in s.fig8.iter().chain([&s.coefficients]) {
+        assert_eq!(c.converged(), c.loads_n.len(), "{} rpm", c.speed_rpm);
+    }
+    assert_eq!(s.database.converged, s.database.states);
+}
+
+#[test]
+fn j4_strengthens_while_j1_and_j3_weaken() {
+    let s = quick();
+    let col = &s.coefficients;
+    assert_eq!(col.speed_rpm, 3000.0);
+    let (j1, j2, j3, j4) = (j(s, "J1"), j(s, "J2"), j(s, "J3"), j(s, "J4"));
+    let tk = |b| support::monotone(&col.series(b, support::trace_k), true, 0.0);
+    let tk_down = |b| support::monotone(&col.series(b, support::trace_k), false, 0.0);
+    let mr_up = |b| support::monotone(&col.series(b, |r| r.m_r), true, 0.0);
+    let mr_down = |b| support::monotone(&col.series(b, |r| r.m_r), false, 0.0);
+    // J4: the loaded end strengthens — stiffness trace and M_r rise at every load step.
+    assert!(tk(j4) && mr_up(j4));
+    let c = &s.trace_changes;
+    assert!(c.tr_k_pct[j4].unwrap() > 100.0, "{:?}", c.tr_k_pct);
+    assert!(c.tr_c_pct[j4].unwrap() > 0.0);
+    assert!(c.m_r_pct[j4].unwrap() > 100.0, "M_r(J4) at least doubles");
+    // J3 weakens markedly, J1 slightly; both monotonically.
+    assert!(tk_down(j3) && mr_down(j3));
+    assert!(tk_down(j1) && mr_down(j1));
+    assert!(c.tr_k_pct[j3].unwrap() < -30.0);
+    assert!(c.tr_k_pct[j1].unwrap() < 0.0);
+    // The redistribution is non-uniform: J4's change dominates, J1's is the smallest.
+    let abs = |b: usize| c.tr_k_pct[b].unwrap().abs();
+    assert!(abs(j4) > abs(j3) && abs(j3) > abs(j2) && abs(j2) > abs(j1));
+    // Fig. 8 at every quick speed: J4's M_r rises, J3's falls.
+    for col in &s.fig8 {
+        assert!(
+            col.change_pct(j4, |r| r.m_r).unwrap() > 100.0,
+            "{}",
+            col.speed_rpm
+        );
+        assert!(
+            col.change_pct(j3, |r| r.m_r).unwrap() < 0.0,
+            "{}",
+            col.speed_rpm
+        );
+    }
+    // Near-symmetric start (docs/validation.md: J1/J4 and J2/J3 within 1 % at F = 0).
+    let r0 = |b| col.at(0, b).unwrap().m_r;
+    assert!((r0(j1) / r0(j4) - 1.0).abs() < 0.01 && (r0(j2) / r0(j3) - 1.0).abs() < 0.01);
+}
+
+#[test]
+fn fig9_states_hit_their_targets_and_thin_the_film() {
+    let s = quick();
+    let opts = StudyOptions::quick();
+    assert_eq!(s.fig9.len(), 3);
+    let mut last_h = f64::INFINITY;
+    let mut last_p = 0.0;
+    for c in &s.fig9 {
+        assert!(c.reached, "M_r = {} not reached", c.target_m_r);
+        assert!((c.bearing.m_r - c.target_m_r).abs() <= opts.fig9_tol);
+        assert!(c.bearing.film_min_m < last_h && c.bearing.pressure_max_pa > last_p);
+        last_h = c.bearing.film_min_m;
+        last_p = c.bearing.pressure_max_pa;
+        // H of eq. 7 at the stations is positive and its minimum is h_min/C (the stations
+        // include the bearing edges, where a tilted journal's minimum lies; the θ grid
+        // misses the exact minimum by at most ε(1 − cos(Δθ/2)) + ki/2 (1 − cos(Δθ/2)).
+        let b = &s.bearings[c.journal];
+        let hmin = c
+            .film_stations
+            .iter()
+            .flat_map(|(_, h)| h.iter().copied())
+            .fold(f64::INFINITY, f64::min);
+        let dtheta = (c.theta_deg[1] - c.theta_deg[0]).to_radians();
+        let ki = b.length_m / b.clearance_m * c.bearing.inclination_rad.tan();
+        let slack = (c.bearing.eccentricity + 0.5 * ki) * (1.0 - (0.5 * dtheta).cos());
+        let exact = c.bearing.film_min_m / b.clearance_m;
+        assert!(
+            hmin >= exact - 1e-12 && hmin <= exact + slack + 1e-12,
+            "{hmin} vs {exact}"
+        );
+    }
+    // The inclination share of M_r grows with M_r (eccentricity-dominated → coupled).
+    let share = |c: &study::FilmCase| (s.lambda * c.bearing.q_r) / c.bearing.m_r;
+    assert!(share(&s.fig9[0]) < share(&s.fig9[1]) && share(&s.fig9[1]) < share(&s.fig9[2]));
+}
+
+#[test]
+fn first_critical_speed_is_on_the_1x_line() {
+    let s = quick();
+    let c = s
+        .critical
+        .as_ref()
+        .expect("a synchronous crossing in 1000–16000 rpm");
+    assert!(c.residual_rel < 1e-6, "{}", c.residual_rel);
+    assert!((c.freq_hz - c.speed_rpm / 60.0).abs() < 1e-6 * c.freq_hz);
+    let col = s.fig12.as_ref().unwrap();
+    assert_eq!(col.speed_rpm, c.speed_rpm);
+    // At the critical speed too, J4's trace rises with load and J3's falls.
+    let (j3, j4) = (j(s, "J3"), j(s, "J4"));
+    assert!(col.change_pct(j4, support::trace_k).unwrap() > 100.0);
+    assert!(col.change_pct(j3, support::trace_k).unwrap() < 0.0);
+}
+
+#[test]
+fn lambda_rms_lies_inside_its_bootstrap_interval() {
+    let s = quick();
+    let l = s.database.lambda.as_ref().unwrap();
+    assert!(l.lambda.is_finite() && l.ci_low < l.lambda && l.lambda < l.ci_high);
+    assert_eq!(l.n_states, s.database.converged);
+    assert!(s.database.max_inclination_deg > 0.0);
+}
+
+#[test]
+fn report_links_every_figure_and_marks_missing_parts() {
+    let s = quick();
+    let rep = report::render(s, &report::RunInfo::default()).unwrap();
+    assert!(rep.figures.len() >= 10);
+    for f in &rep.figures {
+        assert!(f.svg.starts_with("<svg"), "{}", f.file_name);
+        assert!(
+            rep.markdown.contains(&format!("]({})", f.file_name)),
+            "{} not linked",
+            f.file_name
+        );
+    }
+    for section in [
+        "Fig. 8",
+        "Fig. 9",
+        "Figs. 10–11",
+        "Fig. 12",
+        "Figs. 13–15",
+        "Headline numbers",
+        "Differences",
+        "Validation",
+    ] {
+        assert!(rep.markdown.contains(section), "{section}");
+    }
+    assert!(!rep.markdown.contains("NaN"));
+}
