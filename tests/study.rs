@@ -103,6 +103,9 @@ fn fig9_states_hit_their_targets_and_thin_the_film() {
     // The inclination share of M_r grows with M_r (eccentricity-dominated → coupled).
     let share = |c: &study::FilmCase| (s.lambda * c.bearing.q_r) / c.bearing.m_r;
     assert!(share(&s.fig9[0]) < share(&s.fig9[1]) && share(&s.fig9[1]) < share(&s.fig9[2]));
+    // K_xy of J4 reverses sign at high M_r (the paper: near M_r = 0.96).
+    let k = &s.fig9_kxy_j4;
+    assert!(k[0] > 0.0 && k[2] < 0.0, "{k:?}");
 }
 
 #[test]

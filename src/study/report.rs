@@ -819,27 +819,100 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
 
     // ---- Differences
     let _ = writeln!(md, "## Differences and why\n");
+    let (eps4, f_last) = jn("J4")
+        .and_then(|b| {
+            let last = s.coefficients.loads_n.len().checked_sub(1)?;
+            Some((
+                s.coefficients.at(last, b)?.eps,
+                s.coefficients.loads_n[last],
+            ))
+        })
+        .unwrap_or((f64::NAN, f64::NAN));
     let _ = writeln!(
         md,
         "* **The rig is not the paper's.** The paper publishes neither shaft nor disk nor \
          bearing dimensions. rotorlab's default rig (docs/rig.md: Ø18 mm steel shaft, three \
          disks 1.2/0.6/1.2 kg, four L/D = 1 journals with C = 45 µm, μ = 10 mPa·s, an overhang \
          carrying the end load) was chosen so that M_r(J4) rises by several hundred per cent \
-         over 0–25 N as in Fig. 8. Its journals stay in the thick-film regime over 0–30 N \
-         (J4 reaches ε ≈ 0.27 at 3000 rpm), so J4's stiffness trace grows a few times, not \
-         ×47: the paper's rig evidently runs J4 into a thin film. The direction and the \
-         support ordering of the redistribution (J4 strengthens, J3 weakens most, J1 weakens \
-         slightly, J2 changes little) are reproduced; magnitudes are not.\n\
-         * **Fig. 9's states** need loads beyond 30 N on this rig (table above), because the \
-         default rig's J4 is lightly loaded. The qualitative picture (axial asymmetry, h_min \
-         at an edge, localised peak) does not depend on that.\n\
-         * **The first critical speed** differs from the paper's 2884 rpm because the rotor \
-         differs; Fig. 12 is evaluated at ours.\n\
-         * **λ_RMS and the converged fraction** are statistics of a database and depend on its \
+         over 0–25 N as in Fig. 8. Its journals stay in the thick-film regime over the load \
+         range (J4 reaches ε = {eps4:.3} at {f_last} N and {:.0} rpm), so J4's stiffness trace \
+         grows a few times, not ×47: the paper's rig evidently runs J4 into a thin film. The \
+         direction and the support ordering of the redistribution (J4 strengthens, J3 weakens \
+         most, J1 weakens slightly, J2 changes little) are reproduced; magnitudes are not. \
+         The damping trace changes much less than the paper's (+294 % at J4) for the same \
+         reason: at small ε the damping of a plain bearing barely depends on ε.\n",
+        s.coefficients.speed_rpm
+    );
+    let _ = writeln!(
+        md,
+        "* **Fig. 9's states** need loads beyond the database range on this rig (table above), \
+         because the default rig's J4 is lightly loaded. The qualitative picture (axial \
+         asymmetry, h_min at an edge, a localised and much higher peak, K_xy of J4 changing \
+         sign at high M_r as the paper reports near M_r = 0.96) does not depend on that.\n"
+    );
+    if let (Some(c), Some(col)) = (&s.critical, &s.fig12) {
+        let omega = c.freq_hz * std::f64::consts::TAU;
+        // C ω / K of every journal at the first load and the critical frequency.
+        let ratios: Vec<String> = (0..nb)
+            .filter_map(|b| {
+                let r = col.at(0, b)?;
+                Some(format!(
+                    "{} {:.1}",
+                    s.journals[b],
+                    super::support::trace_c(r) * omega / trace_k(r)
+                ))
+            })
+            .collect();
+        let outside = c.speed_rpm > s.database.ranges.1 .1;
+        let _ = writeln!(
+            md,
+            "* **{}** At the shaft's bending frequencies the films are strongly damped \
+             (T_r(C) ω / T_r(K) at {:.1} Hz, F = {} N: {}), so the journals act almost as \
+             pinned supports: the lowest bending pair sits at {:.1} Hz ({:.0} rpm), nearly \
+             independent of speed, and the rigid-body motions on the films become the films' \
+             half-frequency whirl modes ({} of them below 1X), which run at ≈ Ω/2 and never \
+             cross 1X. The paper's rig has its FW/BW pair at ≈ 48 Hz (2884 rpm). Fig. 12 is \
+             evaluated at our first crossing{}.\n",
+            if outside {
+                "No synchronous critical speed lies in the database's speed range on this rig."
+            } else {
+                "The first synchronous critical speed differs from the paper's."
+            },
+            c.freq_hz,
+            col.loads_n[0],
+            ratios.join(", "),
+            c.freq_hz,
+            c.speed_rpm,
+            c.sub_synchronous_below,
+            if outside {
+                ", above the database's speed range, with live equilibria"
+            } else {
+                ""
+            }
+        );
+    }
+    let d = &s.database;
+    let _ = writeln!(
+        md,
+        "* **λ_RMS and the converged fraction** are statistics of a database and depend on its \
          rig and grid: the paper's 301 × 701 grid over a rig whose J4 reaches thin films had \
-         5 % failures; on the default rig every state of 0–30 N × 1000–8000 rpm converges, and \
-         λ_RMS reflects that eccentricity dominates inclination on this rig.\n\
-         * **The modal tables** (Figs. 13–15) are open until the dynamics module lands.\n"
+         {:.2} % failures; here {} of {} states of {}–{} N × {}–{} rpm converge. λ_RMS = \
+         √(Σε²/Σq_r²) is larger than the paper's because on this rig the journals tilt little \
+         relative to their eccentricity (largest inclination {:.4}° against the paper's \
+         {}°).\n",
+        100.0 - 100.0 * paper::CONVERGED.0 as f64 / paper::CONVERGED.1 as f64,
+        d.converged,
+        d.states,
+        d.ranges.0 .0,
+        d.ranges.0 .1,
+        d.ranges.1 .0,
+        d.ranges.1 .1,
+        d.max_inclination_deg,
+        paper::MAX_INCLINATION_DEG
+    );
+    let _ = writeln!(
+        md,
+        "* **The modal tables** (Figs. 13–15) are open until the dynamics module lands.\n"
     );
 
     // ---- Validation

@@ -103,7 +103,7 @@ fn ocvirk(rows: &mut Vec<ValidationRow>) -> Result<(), StudyError> {
             reference_value: "closed form".into(),
             ours: "grid 288 × 9".into(),
             error: format!(
-                "max |Δ| = {:.2} % of max |{name}|; Richardson in (L/D)²: {:.3} %",
+                "largest deviation {:.2} % of the largest {name}_ij; Richardson in (L/D)²: {:.3} %",
                 100.0 * max_rel(ours, refm),
                 100.0 * max_rel(&ext, refm)
             ),
