@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod bearing;
+mod build_db;
 mod db;
 mod equilibrium;
 mod modal;
@@ -24,6 +25,8 @@ enum Command {
     Info,
     /// Print a coefficient database's grid, converged fraction and λ_RMS with its CI.
     DbInfo(db::DbInfoArgs),
+    /// Build the load × speed coefficient database of a rig (or one shard of it).
+    BuildDb(build_db::BuildDbArgs),
     /// Merge the shard files of a sharded database build.
     MergeDb(db::MergeDbArgs),
     /// Modal analysis at one speed with linear supports (docs/cli.md).
@@ -44,6 +47,7 @@ pub fn run() -> i32 {
         }
         Command::DbInfo(args) => db::db_info(&args),
         Command::MergeDb(args) => db::merge_db(&args),
+        Command::BuildDb(args) => build_db::run(&args),
         Command::Modal(args) => modal::run(args),
         Command::Bearing(args) => bearing::run(&args),
         Command::Equilibrium(args) => equilibrium::run(&args),

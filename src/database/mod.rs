@@ -17,6 +17,7 @@
 //! A builder creates `Database::new(meta, loads, speeds)` (or [`Database::new_shard`]), then
 //! calls [`Database::set_state`] for each solved cell; cells never set stay unconverged.
 
+pub mod build;
 mod error;
 mod format;
 mod lambda;
