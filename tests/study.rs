@@ -161,3 +161,38 @@ fn report_links_every_figure_and_marks_missing_parts() {
     }
     assert!(!rep.markdown.contains("NaN"));
 }
+
+#[test]
+fn quick_columns_match_the_shipped_database() {
+    // Same builder, same options, another load grid: the continuation path differs, the
+    // converged states must not (docs/validation.md, "Study").
+    let s = quick();
+    let bytes = std::fs::read("www/data/default-rig.rldb").unwrap();
+    let db = rotorlab::database::Database::from_bytes(&bytes).unwrap();
+    let rig = Rig::default_rig().unwrap();
+    assert_eq!(
+        db.meta().fingerprint,
+        rotorlab::database::build::model_fingerprint(&rig.model)
+    );
+    let mut worst = 0.0f64;
+    for col in &s.fig8 {
+        let Some(j) = db.speeds().iter().position(|&v| v == col.speed_rpm) else {
+            continue;
+        };
+        let shipped = support::column_from_database(&db, j).unwrap();
+        for (i, &f) in col.loads_n.iter().enumerate() {
+            for b in 0..s.journals.len() {
+                let (a, z) = (col.at(i, b).unwrap(), shipped.at_load(f, b).unwrap());
+                for (x, y) in [
+                    (support::trace_k(a), support::trace_k(z)),
+                    (support::trace_c(a), support::trace_c(z)),
+                    (a.m_r, z.m_r),
+                ] {
+                    worst = worst.max((x - y).abs() / y.abs());
+                }
+            }
+        }
+    }
+    println!("largest relative difference to the shipped database: {worst:.2e}");
+    assert!(worst < 1e-6, "{worst}");
+}

@@ -37,7 +37,7 @@ fn fail(msg: impl std::fmt::Display) -> i32 {
 fn load_db(path: &Path, rig: &Rig) -> Result<Database, String> {
     let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let db = Database::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    let fp = rotorlab::database::rig_fingerprint(&format!("{:?}", rig.model));
+    let fp = rotorlab::database::build::model_fingerprint(&rig.model);
     if db.meta().fingerprint != fp {
         return Err(format!(
             "{}: built for another rig (fingerprint {:016x}, default rig {fp:016x})",

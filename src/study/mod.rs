@@ -280,8 +280,8 @@ pub fn summarize_database(
     }
 }
 
-/// Builds a database of `rig` on `loads × speeds` from load columns (the same continuation
-/// as every other column of the study).
+/// Builds a database of `rig` on `loads × speeds` with the database builder
+/// ([`crate::database::build::build_database`]), reporting every finished speed column.
 pub fn build_database(
     rig: &Rig,
     loads_n: &[f64],
@@ -289,24 +289,22 @@ pub fn build_database(
     opts: &PointOptions,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Database, StudyError> {
-    let mut meta = crate::database::DatabaseMeta::new(
-        crate::database::rig_fingerprint(&format!("{:?}", rig.model)),
-        rig.system.names.clone(),
-    );
-    meta.lambda = opts.lambda;
-    meta.description = "built by rotorlab study".into();
-    let mut db = Database::new(meta, loads_n.to_vec(), speeds_rpm.to_vec())?;
-    for (j, &s) in speeds_rpm.iter().enumerate() {
-        progress(&format!(
-            "database column {} of {} ({s} rpm)",
-            j + 1,
-            speeds_rpm.len()
-        ));
-        let col = support::solve_column(rig, loads_n, s, opts)?;
-        for (i, st) in col.states.into_iter().enumerate() {
-            db.set_state(i, j, st)?;
-        }
-    }
+    let mut done = 0usize;
+    let per_column = loads_n.len().max(1);
+    let n_states = per_column * speeds_rpm.len();
+    let db = crate::database::build::build_database(
+        rig,
+        loads_n,
+        speeds_rpm,
+        crate::database::Shard::FULL,
+        &support::build_options(opts),
+        &mut |n| {
+            done += n;
+            if done % per_column == 0 {
+                progress(&format!("database: {done} of {n_states} states"));
+            }
+        },
+    )?;
     Ok(db)
 }
 

@@ -6,8 +6,9 @@
 use serde::Serialize;
 
 use super::StudyError;
+use crate::database::build::{self, BuildOptions};
 use crate::database::{BearingRecord, Database, StateRecord};
-use crate::equilibrium::{EquilibriumState, PointOptions, Rig};
+use crate::equilibrium::{PointOptions, Rig};
 use crate::film::Bearing;
 
 /// The coupled equilibria of one speed along increasing end load.
@@ -21,41 +22,19 @@ pub struct LoadColumn {
     pub states: Vec<StateRecord>,
 }
 
-/// The database record of a converged equilibrium (same rule as the database builder: a
-/// bearing with a non-finite value is flagged unconverged).
-pub fn record_of(state: &EquilibriumState) -> StateRecord {
-    let bearings = state
-        .bearings
-        .iter()
-        .map(|b| {
-            let mut r = BearingRecord {
-                k: b.k,
-                c: b.c,
-                eps: b.eccentricity,
-                phi: b.attitude_rad,
-                gamma: b.inclination_rad,
-                alpha: b.inclination_azimuth_rad,
-                q_r: b.q_r,
-                m_r: b.m_r,
-                p_max: b.pressure_max_pa,
-                h_min: b.film_min_m,
-                converged: true,
-            };
-            r.converged = r.values().iter().all(|v| v.is_finite());
-            r
-        })
-        .collect();
-    StateRecord {
-        converged: state.converged && state.residual_rel.is_finite(),
-        iterations: u32::try_from(state.iterations).unwrap_or(u32::MAX),
-        residual: state.residual_rel,
-        bearings,
+/// The builder options equivalent to the study's point options (same λ and Newton
+/// controls, the rig's own film grid).
+pub fn build_options(opts: &PointOptions) -> BuildOptions {
+    BuildOptions {
+        grid: None,
+        lambda: opts.lambda,
+        newton: opts.newton,
     }
 }
 
-/// Solves one speed column by continuation in load: each point starts from the previous
-/// converged state; a failed point is retried cold, and recorded unconverged if that fails
-/// too (the continuation then goes on from the last converged state).
+/// Solves one speed column with the database builder's continuation
+/// ([`crate::database::build::solve_column`]: warm start along increasing load, cold and
+/// neighbour retries; failures become unconverged records).
 pub fn solve_column(
     rig: &Rig,
     loads_n: &[f64],
@@ -65,25 +44,7 @@ pub fn solve_column(
     if loads_n.windows(2).any(|w| w[1] <= w[0]) {
         return Err(StudyError::Input("loads must be increasing".into()));
     }
-    let mut films = rig.films(speed_rpm)?;
-    let nb = rig.system.journals();
-    let mut warm: Option<EquilibriumState> = None;
-    let mut states = Vec::with_capacity(loads_n.len());
-    for &f in loads_n {
-        let first = rig.solve(&mut films, f, speed_rpm, warm.as_ref(), opts);
-        let solved = match first {
-            Ok(s) => Ok(s),
-            Err(_) if warm.is_some() => rig.solve(&mut films, f, speed_rpm, None, opts),
-            Err(e) => Err(e),
-        };
-        match solved {
-            Ok(s) => {
-                states.push(record_of(&s));
-                warm = Some(s);
-            }
-            Err(_) => states.push(StateRecord::unconverged(nb)),
-        }
-    }
+    let states = build::solve_column(rig, loads_n, speed_rpm, &build_options(opts));
     Ok(LoadColumn {
         speed_rpm,
         loads_n: loads_n.to_vec(),
