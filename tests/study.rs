@@ -106,6 +106,10 @@ fn fig9_states_hit_their_targets_and_thin_the_film() {
     // K_xy of J4 reverses sign at high M_r (the paper: near M_r = 0.96).
     let k = &s.fig9_kxy_j4;
     assert!(k[0] > 0.0 && k[2] < 0.0, "{k:?}");
+    // … and the extended J4 column locates that reversal between the first and last state.
+    let ext = &s.kxy_sign_changes_j4_extended;
+    assert_eq!(ext.len(), 1, "{ext:?}");
+    assert!(ext[0] > s.fig9[1].bearing.m_r && ext[0] < s.fig9[2].bearing.m_r);
 }
 
 #[test]

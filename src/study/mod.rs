@@ -194,6 +194,11 @@ pub struct Study {
     pub fig9: Vec<FilmCase>,
     /// K_xy of J4 at each Fig. 9 state (N/m), to follow the sign beyond the load range.
     pub fig9_kxy_j4: Vec<f64>,
+    /// Figs. 10–11 for J4 over an extended load range (0 to the largest Fig. 9 load), at the
+    /// coefficient speed, so that J4's M_r spans the paper's range.
+    pub j4_extended: Option<LoadColumn>,
+    /// M_r of J4 at which J4's K_xy changes sign along the extended column.
+    pub kxy_sign_changes_j4_extended: Vec<f64>,
     /// The first synchronous critical speed at the first load.
     pub critical: Option<FirstCritical>,
     /// Fig. 12: the column at the first critical speed.
@@ -373,6 +378,32 @@ pub fn run(
         fig9.push(case);
     }
 
+    let f_ext = fig9
+        .iter()
+        .filter(|c| c.reached && c.speed_rpm == opts.coefficient_speed_rpm)
+        .map(|c| c.load_n)
+        .fold(f64::NAN, f64::max);
+    let last_load = opts.loads_n.last().copied().unwrap_or(0.0);
+    let j4_extended = if f_ext > last_load {
+        progress(&format!("Figs. 10–11: J4 up to F = {f_ext:.1} N"));
+        let n = opts.loads_n.len().max(2);
+        let loads = linspace(opts.loads_n[0], f_ext, 2 * n);
+        let c = support::solve_column(rig, &loads, opts.coefficient_speed_rpm, p)?;
+        solved += c.loads_n.len();
+        Some(c)
+    } else {
+        None
+    };
+    let kxy_sign_changes_j4_extended = j4_extended
+        .as_ref()
+        .map(|c| {
+            let pts: Vec<(f64, f64)> = (0..c.loads_n.len())
+                .filter_map(|i| c.at(i, j4).map(|r| (r.m_r, r.k[0][1])))
+                .collect();
+            support::sign_changes(&pts)
+        })
+        .unwrap_or_default();
+
     progress("Fig. 12: first synchronous critical speed");
     let f0 = opts.loads_n.first().copied().unwrap_or(0.0);
     let critical = first_synchronous_critical(
@@ -429,6 +460,8 @@ pub fn run(
         kxy_sign_changes_j4,
         fig9,
         fig9_kxy_j4,
+        j4_extended,
+        kxy_sign_changes_j4_extended,
         critical,
         fig12,
         database,

@@ -279,6 +279,51 @@ fn fig9(study: &Study) -> Result<Vec<Figure>, StudyError> {
     Ok(out)
 }
 
+fn j4_extended_figure(study: &Study, col: &LoadColumn) -> Result<Option<Figure>, StudyError> {
+    let Some(b) = journal_index(&study.journals, "J4") else {
+        return Ok(None);
+    };
+    let bearing = col_bearing(study, b);
+    let names = ["xx", "xy", "yx", "yy"];
+    let charts: Vec<LineChartData> = [false, true]
+        .iter()
+        .map(|&damping| {
+            let sym = if damping { "C̄" } else { "K̄" };
+            let series = names
+                .iter()
+                .enumerate()
+                .map(|(k, n)| Series {
+                    label: format!("{sym}_{n}"),
+                    points: (0..col.loads_n.len())
+                        .filter_map(|i| col.at(i, b))
+                        .map(|r| {
+                            let (kk, cc) = dimensionless(r, &bearing, col.speed_rpm);
+                            let m = if damping { cc } else { kk };
+                            (r.m_r, m[k / 2][k % 2])
+                        })
+                        .collect(),
+                    kind: SeriesKind::Line,
+                })
+                .collect();
+            line(
+                &format!(
+                    "J4, F = 0–{:.0} N, {:.0} rpm",
+                    col.loads_n.last().copied().unwrap_or(f64::NAN),
+                    col.speed_rpm
+                ),
+                "M_r",
+                &format!("{sym}_ij"),
+                series,
+                false,
+            )
+        })
+        .collect();
+    Ok(Some(Figure {
+        file_name: "fig10_11_j4_extended.svg".into(),
+        svg: panels_svg(550, 380, 2, &charts)?,
+    }))
+}
+
 fn fig12(study: &Study, col: &LoadColumn) -> Result<Figure, StudyError> {
     let traces: Vec<Series> = study
         .journals
@@ -341,6 +386,9 @@ pub fn render(study: &Study, info: &RunInfo) -> Result<Report, StudyError> {
     figures.extend(fig9(study)?);
     figures.push(coefficient_figure(study, false)?);
     figures.push(coefficient_figure(study, true)?);
+    if let Some(col) = &study.j4_extended {
+        figures.extend(j4_extended_figure(study, col)?);
+    }
     if let Some(col) = &study.fig12 {
         figures.push(fig12(study, col)?);
     }
@@ -571,16 +619,49 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
         );
     }
     let _ = writeln!(md);
-    let _ =
-        writeln!(
+    if let Some(col) = &s.j4_extended {
+        let _ =
+            writeln!(
+            md,
+            "Over 0–30 N J4's M_r stays small on this rig, so J4 is also shown over F = 0–{:.0} N \
+             (the largest Fig. 9 load), where its M_r spans the paper's range; {}. Along it J4's \
+             K_xy changes sign at M_r = {} (paper: near M_r = {}).\n",
+            col.loads_n.last().copied().unwrap_or(f64::NAN),
+            if col.converged() == col.loads_n.len() {
+                "every state converged".to_string()
+            } else {
+                format!("{} of {} states converged", col.converged(), col.loads_n.len())
+            },
+            if s.kxy_sign_changes_j4_extended.is_empty() {
+                "— (no sign change)".to_string()
+            } else {
+                s.kxy_sign_changes_j4_extended
+                    .iter()
+                    .map(|m| format!("{m:.3}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            },
+            paper::KXY_SIGN_REVERSAL_M_R
+        );
+        img(
+            &mut md,
+            "fig10_11_j4_extended.svg",
+            "Figs. 10–11: J4 over the extended load range",
+        );
+    }
+    let _ = writeln!(
         md,
-        "K_xy of J4 changes sign along the {:.0} rpm column at M_r = {} (paper: near M_r = {}). \
-         K_xy of J4 at the Fig. 9 states: {}.\n",
+        "K_xy of J4 changes sign along the {:.0} rpm column (0–30 N) at M_r = {} (paper: near \
+         M_r = {}). K_xy of J4 at the Fig. 9 states: {}.\n",
         tc.speed_rpm,
         if s.kxy_sign_changes_j4.is_empty() {
             "— (no sign change within the load range)".to_string()
         } else {
-            s.kxy_sign_changes_j4.iter().map(|m| format!("{m:.3}")).collect::<Vec<_>>().join(", ")
+            s.kxy_sign_changes_j4
+                .iter()
+                .map(|m| format!("{m:.3}"))
+                .collect::<Vec<_>>()
+                .join(", ")
         },
         paper::KXY_SIGN_REVERSAL_M_R,
         s.fig9
@@ -756,6 +837,31 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
             paper::FIG12_SPEED_RPM,
             fmt_opt(f, 2),
             c.speed_rpm
+        );
+    }
+    if let (Some(col), Some(j4)) = (&s.j4_extended, jn("J4")) {
+        let f = col.loads_n.last().copied().unwrap_or(f64::NAN);
+        let _ = writeln!(
+            md,
+            "| T_r(K), T_r(C) change of J4, {:.0} rpm, 0→{f:.0} N (J4 into the thin film; M_r → {}) | — | {}, {} |",
+            col.speed_rpm,
+            fmt_opt(col.at(col.loads_n.len() - 1, j4).map(|r| r.m_r), 3),
+            fmt_pct(col.change_pct(j4, trace_k)),
+            fmt_pct(col.change_pct(j4, super::support::trace_c))
+        );
+        let _ = writeln!(
+            md,
+            "| M_r of J4 where its K_xy changes sign | ≈ {} | {} |",
+            paper::KXY_SIGN_REVERSAL_M_R,
+            if s.kxy_sign_changes_j4_extended.is_empty() {
+                "—".to_string()
+            } else {
+                s.kxy_sign_changes_j4_extended
+                    .iter()
+                    .map(|m| format!("{m:.3}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }
         );
     }
     let pending = "not yet available";
