@@ -6,6 +6,7 @@ use serde::Serialize;
 use super::StudyError;
 use crate::equilibrium::{BearingState, EquilibriumState, PointOptions, Rig};
 use crate::film::JournalState;
+use crate::plot::{DiskSketch, JournalSketch, RotorSketchData, SketchPlanes, SupportSketch};
 
 /// One state of Fig. 9.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -30,6 +31,61 @@ pub struct FilmCase {
     pub film_stations: Vec<(f64, Vec<f64>)>,
     /// Equilibria solved for this case.
     pub evaluations: usize,
+    /// The deflected shaft and all journal attitudes at this state (journal-attitude panel).
+    pub sketch: RotorSketchData,
+}
+
+/// The rotor sketch of a coupled equilibrium: deflection (µm), disks (diameter from
+/// I_p = m d²/8, as the default rig's thin disks; nominal 10 mm width), journals in clearance
+/// units with their axes (k = L_b/C · S).
+pub fn sketch_of(rig: &Rig, state: &EquilibriumState, title: &str) -> RotorSketchData {
+    let asm = &rig.assembly;
+    RotorSketchData {
+        title: title.into(),
+        z_mm: state.deflection.iter().map(|d| d.z_m * 1e3).collect(),
+        x_um: state.deflection.iter().map(|d| d.x_m * 1e6).collect(),
+        y_um: state.deflection.iter().map(|d| d.y_m * 1e6).collect(),
+        shaft_diameter_mm: rig.model.segments.first().map_or(10.0, |s| s.od * 1e3),
+        planes: SketchPlanes::Both,
+        disks: rig
+            .model
+            .disks
+            .iter()
+            .map(|d| DiskSketch {
+                label: d.name.clone(),
+                z_mm: asm.node_z[d.node] * 1e3,
+                width_mm: 10.0,
+                diameter_mm: if d.mass > 0.0 {
+                    (8.0 * d.polar_inertia / d.mass).sqrt() * 1e3
+                } else {
+                    20.0
+                },
+            })
+            .collect(),
+        supports: state
+            .bearings
+            .iter()
+            .map(|b| SupportSketch {
+                label: b.name.clone(),
+                z_mm: b.z_m * 1e3,
+            })
+            .collect(),
+        journals: state
+            .bearings
+            .iter()
+            .zip(&rig.system.bearings)
+            .map(|(b, fb)| {
+                let k = fb.length_m / fb.clearance_m * b.inclination_rad.tan();
+                JournalSketch {
+                    label: b.name.clone(),
+                    xi: b.eccentricity * b.attitude_rad.cos(),
+                    eta: b.eccentricity * b.attitude_rad.sin(),
+                    kx: k * b.inclination_azimuth_rad.cos(),
+                    ky: k * b.inclination_azimuth_rad.sin(),
+                }
+            })
+            .collect(),
+    }
 }
 
 /// Continuation in load from `0` in steps of `step_n` (halved on failure down to
@@ -165,8 +221,17 @@ pub fn find_m_r(
             (zs, h)
         })
         .collect();
+    let sketch = sketch_of(
+        rig,
+        &shown,
+        &format!(
+            "Journal attitudes at M_r(J4) = {:.3} (F = {:.1} N, {speed_rpm:.0} rpm)",
+            bearing.m_r, shown.load_n
+        ),
+    );
     Ok((
         FilmCase {
+            sketch,
             target_m_r: target,
             reached,
             load_n: shown.load_n,

@@ -8,8 +8,8 @@ use super::support::{dimensionless, trace_k, LoadColumn};
 use super::{journal_index, Study, StudyError};
 use crate::plot::svg::{pressure_map_svg, render_svg_oversampled};
 use crate::plot::{
-    draw_film_thickness, draw_line_chart, FieldMarker, FilmStation, FilmThicknessData,
-    LineChartData, PressureMapData, Series, SeriesKind, Style,
+    draw_film_thickness, draw_line_chart, draw_rotor_sketch, FieldMarker, FilmStation,
+    FilmThicknessData, LineChartData, PressureMapData, Series, SeriesKind, Style,
 };
 
 /// One file of the report.
@@ -273,6 +273,13 @@ fn fig9(study: &Study) -> Result<Vec<Figure>, StudyError> {
         })?;
         out.push(Figure {
             file_name: format!("fig09_mr{tag}_film.svg"),
+            svg,
+        });
+        let (svg, _) = render_svg_oversampled(900, 520, OVERSAMPLE, &style, |a, st| {
+            draw_rotor_sketch(a, &case.sketch, st)
+        })?;
+        out.push(Figure {
+            file_name: format!("fig09_mr{tag}_attitude.svg"),
             svg,
         });
     }
@@ -546,6 +553,11 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
     for c in &s.fig9 {
         let tag = format!("{:02.0}", c.target_m_r * 10.0);
         if c.bearing.pressure_pa.is_some() {
+            img(
+                &mut md,
+                &format!("fig09_mr{tag}_attitude.svg"),
+                &format!("Fig. 9: journal attitudes at M_r(J4) ≈ {}", c.target_m_r),
+            );
             img(
                 &mut md,
                 &format!("fig09_mr{tag}_pressure.svg"),
