@@ -1,0 +1,306 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! The database builder (`rotorlab::database::build`): a tiny built grid against direct
+//! coupled solves, sharded builds against the full build, unconverged points and recovery.
+
+use rotorlab::database::build::{
+    build_database, model_fingerprint, solve_column, state_record, BuildOptions,
+};
+use rotorlab::database::{merge, Database, DbError, Shard, StateRecord};
+use rotorlab::equilibrium::{EquilibriumState, NewtonOptions, PointOptions, Rig};
+use std::sync::OnceLock;
+
+fn rig() -> &'static Rig {
+    static R: OnceLock<Rig> = OnceLock::new();
+    R.get_or_init(|| Rig::default_rig().unwrap())
+}
+
+const LOADS: [f64; 3] = [0.0, 12.0, 30.0];
+const SPEEDS: [f64; 2] = [1500.0, 6500.0];
+
+fn tiny() -> &'static Database {
+    static D: OnceLock<Database> = OnceLock::new();
+    D.get_or_init(|| {
+        let mut calls = 0;
+        let db = build_database(
+            rig(),
+            &LOADS,
+            &SPEEDS,
+            Shard::FULL,
+            &BuildOptions::default(),
+            &mut |n| calls += n,
+        )
+        .unwrap();
+        assert_eq!(
+            calls,
+            LOADS.len() * SPEEDS.len(),
+            "one progress unit per state"
+        );
+        db
+    })
+}
+
+fn popts() -> PointOptions {
+    PointOptions::default()
+}
+
+/// Largest |a − b| / scale over the bearing values of two records, with per-field scales:
+/// the largest magnitude of that field over the bearings (so near-zero entries such as an
+/// off-diagonal K or a tiny γ are compared on the scale of their field).
+fn max_rel_diff(a: &StateRecord, b: &StateRecord) -> f64 {
+    let n = a.bearings[0].values().len();
+    let mut worst = 0.0f64;
+    for f in 0..n {
+        let scale = a
+            .bearings
+            .iter()
+            .chain(&b.bearings)
+            .map(|r| r.values()[f].abs())
+            .fold(0.0, f64::max)
+            .max(1e-300);
+        for (ra, rb) in a.bearings.iter().zip(&b.bearings) {
+            let (va, vb) = (ra.values()[f], rb.values()[f]);
+            // φ and α are angles: compare on the circle.
+            let d = if f == 9 || f == 11 {
+                let d = (va - vb).rem_euclid(std::f64::consts::TAU);
+                d.min(std::f64::consts::TAU - d) / std::f64::consts::PI
+            } else {
+                (va - vb).abs() / scale
+            };
+            worst = worst.max(d);
+        }
+    }
+    worst
+}
+
+#[test]
+fn tiny_grid_reproduces_the_continuation_bit_for_bit() {
+    // The builder's forward pass is Rig::solve warm-started from the previous load of the
+    // column, on one film set per column: replaying that chain gives identical bits.
+    let db = tiny();
+    assert_eq!(db.converged_states(), LOADS.len() * SPEEDS.len());
+    for (j, &speed) in SPEEDS.iter().enumerate() {
+        let mut films = rig().films(speed).unwrap();
+        let mut prev: Option<EquilibriumState> = None;
+        for (i, &load) in LOADS.iter().enumerate() {
+            let s = rig()
+                .solve(&mut films, load, speed, prev.as_ref(), &popts())
+                .unwrap();
+            assert_eq!(
+                db.state(i, j).unwrap(),
+                &state_record(&s),
+                "cell ({i}, {j})"
+            );
+            prev = Some(s);
+        }
+    }
+}
+
+#[test]
+fn tiny_grid_matches_cold_direct_solves_at_its_nodes() {
+    // Each node against an independent cold solve. Both are converged to r_rel < 1e-5
+    // (eq. 14), and Newton converges quadratically, so the last step leaves residuals far
+    // below that (1e-12 … 1e-15 at these states); the two iterates then agree to round-off
+    // amplified by the conditioning of the coupled system. 1e-6 of each field's scale (and
+    // 1e-6·π on the angles) is five orders above the largest difference seen (1.2e-11) and three
+    // below the 0.1 % at which a wrong warm start or a mixed-up cell would show.
+    let db = tiny();
+    let mut worst = 0.0f64;
+    for (j, &speed) in SPEEDS.iter().enumerate() {
+        let mut films = rig().films(speed).unwrap();
+        for (i, &load) in LOADS.iter().enumerate() {
+            let cold = rig()
+                .solve(&mut films, load, speed, None, &popts())
+                .unwrap();
+            let rec = state_record(&cold);
+            let stored = db.state(i, j).unwrap();
+            assert!(stored.converged && stored.residual < 1e-5);
+            let d = max_rel_diff(stored, &rec);
+            worst = worst.max(d);
+            assert!(d < 1e-6, "cell ({i}, {j}): relative difference {d:e}");
+            // And the cells really differ from each other (the comparison can fail).
+            if i > 0 {
+                assert!(max_rel_diff(stored, db.state(i - 1, j).unwrap()) > 1e-3);
+            }
+        }
+    }
+    eprintln!("largest relative difference to cold solves: {worst:e}");
+}
+
+#[test]
+fn tiny_grid_metadata() {
+    let db = tiny();
+    assert_eq!(db.meta().fingerprint, model_fingerprint(&rig().model));
+    assert_eq!(db.meta().bearing_names, vec!["J1", "J2", "J3", "J4"]);
+    assert_eq!(db.meta().lambda, 1.5);
+    assert!(db.meta().description.contains("film grid 72x15"));
+    assert_eq!(db.loads(), &LOADS);
+    assert_eq!(db.speeds(), &SPEEDS);
+    // Round trip and lookup work on a built database.
+    let back = Database::from_bytes(&db.to_bytes()).unwrap();
+    assert_eq!(back.to_bytes(), db.to_bytes());
+    let t = db.lookup_table().unwrap();
+    let at = t.lookup(12.0, 6500.0).unwrap();
+    assert!(at.all_converged());
+}
+
+#[test]
+fn sharded_build_and_merge_equal_the_full_build_bit_for_bit() {
+    let loads = [0.0, 10.0, 20.0];
+    let speeds = [1000.0, 3000.0, 5000.0, 8000.0];
+    let opts = BuildOptions::default();
+    let full = build_database(rig(), &loads, &speeds, Shard::FULL, &opts, &mut |_| {}).unwrap();
+    let full_bytes = full.to_bytes();
+    for count in [2, 3] {
+        let shards: Vec<Database> = Shard::all(count)
+            .map(|s| {
+                let db = build_database(rig(), &loads, &speeds, s, &opts, &mut |_| {}).unwrap();
+                // Through the file format, as an array job would hand them over.
+                Database::from_bytes(&db.to_bytes()).unwrap()
+            })
+            .collect();
+        let merged = merge(&shards).unwrap();
+        assert!(merged.to_bytes() == full_bytes, "{count} shards");
+    }
+}
+
+#[test]
+fn failed_points_become_unconverged_records() {
+    // 400 N at 1000 rpm drives J4 into contact (no equilibrium above the film floor); the
+    // column around it still converges and the failed record holds NaN, flagged.
+    let loads = [0.0, 20.0, 400.0];
+    let col = solve_column(rig(), &loads, 1000.0, &BuildOptions::default());
+    assert_eq!(col.len(), 3);
+    assert!(col[0].converged && col[1].converged);
+    assert!(!col[2].converged);
+    assert!(col[2].bearings.iter().all(|b| !b.converged));
+    assert!(col[2].bearings[0].eps.is_nan());
+    // The direct solve fails too, cold and warm.
+    let mut films = rig().films(1000.0).unwrap();
+    assert!(rig()
+        .solve(&mut films, 400.0, 1000.0, None, &popts())
+        .is_err());
+    // A database with the failed cell: statistics skip it, the file decodes, the lookup
+    // fills it and flags it.
+    let mut db = build_database(
+        rig(),
+        &loads,
+        &[1000.0, 2000.0],
+        Shard::FULL,
+        &BuildOptions::default(),
+        &mut |_| {},
+    )
+    .unwrap();
+    assert_eq!(db.state(2, 0).unwrap().converged, col[2].converged);
+    let n_conv = db.converged_states();
+    assert!(n_conv < 6);
+    let back = Database::from_bytes(&db.to_bytes()).unwrap();
+    assert_eq!(back.converged_states(), n_conv);
+    let t = db.lookup_table().unwrap();
+    let at = t.lookup(400.0, 1000.0).unwrap();
+    assert!(!at.all_converged());
+    assert!(at.bearings.iter().all(|b| b.eps.is_finite()));
+    // Setting the failed record again is accepted (NaN allowed in unconverged records).
+    db.set_state(2, 0, col[2].clone()).unwrap();
+}
+
+#[test]
+fn a_column_comes_back_in_the_order_of_its_loads() {
+    let sorted = solve_column(rig(), &[0.0, 12.0, 30.0], 4000.0, &BuildOptions::default());
+    let shuffled = solve_column(rig(), &[30.0, 0.0, 12.0], 4000.0, &BuildOptions::default());
+    assert_eq!(shuffled[0], sorted[2]);
+    assert_eq!(shuffled[1], sorted[0]);
+    assert_eq!(shuffled[2], sorted[1]);
+}
+
+#[test]
+fn failed_points_are_recovered_from_the_converged_neighbour_above() {
+    // With an iteration limit of 6, a cold solve at −14 N and 1000 rpm fails (without the
+    // limit it reports 6 iterations) while −12 N converges cold (5); the recovery pass then
+    // solves −14 N warm from the −12 N state, exactly as a direct warm solve does.
+    let opts = BuildOptions {
+        newton: NewtonOptions {
+            max_iterations: 6,
+            ..NewtonOptions::default()
+        },
+        ..BuildOptions::default()
+    };
+    let p = PointOptions {
+        newton: opts.newton,
+        ..PointOptions::default()
+    };
+    let mut films = rig().films(1000.0).unwrap();
+    assert!(rig().solve(&mut films, -14.0, 1000.0, None, &p).is_err());
+    let above = rig().solve(&mut films, -12.0, 1000.0, None, &p).unwrap();
+    let warm = rig()
+        .solve(&mut films, -14.0, 1000.0, Some(&above), &p)
+        .unwrap();
+    let col = solve_column(rig(), &[-14.0, -12.0], 1000.0, &opts);
+    assert!(col[0].converged && col[1].converged);
+    assert_eq!(col[1], state_record(&above));
+    assert_eq!(col[0], state_record(&warm));
+}
+
+#[test]
+fn nothing_converges_with_a_zero_iteration_budget() {
+    let opts = BuildOptions {
+        newton: NewtonOptions {
+            max_iterations: 0,
+            ..NewtonOptions::default()
+        },
+        ..BuildOptions::default()
+    };
+    let db = build_database(
+        rig(),
+        &[0.0, 5.0],
+        &[2000.0],
+        Shard::FULL,
+        &opts,
+        &mut |_| {},
+    )
+    .unwrap();
+    assert_eq!(db.converged_states(), 0);
+    assert_eq!(db.converged_fraction(), 0.0);
+    assert!(matches!(
+        db.lookup_table(),
+        Err(DbError::NoConvergedEntries { bearing: 0, .. })
+    ));
+    assert!(matches!(
+        db.lambda_rms(100, 1),
+        Err(DbError::DegenerateLambda { .. })
+    ));
+}
+
+#[test]
+fn bad_axes_and_shards_are_errors() {
+    let o = BuildOptions::default();
+    assert!(matches!(
+        build_database(rig(), &[1.0, 0.0], &[1000.0], Shard::FULL, &o, &mut |_| {}),
+        Err(DbError::NonMonotonicAxis { .. })
+    ));
+    assert!(matches!(
+        build_database(
+            rig(),
+            &[0.0],
+            &[1000.0],
+            Shard { index: 1, count: 2 },
+            &o,
+            &mut |_| {}
+        ),
+        Err(DbError::BadShard { .. })
+    ));
+    let bad_lambda = BuildOptions {
+        lambda: f64::NAN,
+        ..BuildOptions::default()
+    };
+    assert!(matches!(
+        build_database(
+            rig(),
+            &[0.0],
+            &[1000.0],
+            Shard::FULL,
+            &bad_lambda,
+            &mut |_| {}
+        ),
+        Err(DbError::BadLambda(_))
+    ));
+}
