@@ -198,8 +198,29 @@ fn equilibrium_point(c: &mut Criterion) {
     });
 }
 
+/// One database speed column of the default rig: 31 loads 0–30 N by continuation
+/// (`database::build::solve_column`, serial), at the slowest (1000 rpm) and a mid speed;
+/// throughput in states/s.
+fn db_build_column(c: &mut Criterion) {
+    use rotorlab::database::build::{linspace, solve_column, BuildOptions};
+    use rotorlab::equilibrium::Rig;
+    let rig = Rig::default_rig().expect("default rig");
+    let loads = linspace(0.0, 30.0, 31);
+    let opts = BuildOptions::default();
+    let mut g = c.benchmark_group("db_build_column_31_loads");
+    g.sample_size(10);
+    g.throughput(criterion::Throughput::Elements(loads.len() as u64));
+    for speed in [1000.0, 4500.0] {
+        g.bench_function(format!("{speed}rpm"), |b| {
+            b.iter(|| solve_column(&rig, black_box(&loads), speed, &opts))
+        });
+    }
+    g.finish();
+}
+
 criterion_group!(
     benches,
+    db_build_column,
     equilibrium_point,
     film_thickness_field,
     film_solver,
