@@ -6,7 +6,7 @@ use rotorlab::database::build::{
     build_database, model_fingerprint, solve_column, state_record, BuildOptions,
 };
 use rotorlab::database::{merge, Database, DbError, Shard, StateRecord};
-use rotorlab::equilibrium::{EquilibriumState, NewtonOptions, PointOptions, Rig};
+use rotorlab::equilibrium::{EquilibriumState, NewtonOptions, PointOptions, Relaxation, Rig};
 use std::sync::OnceLock;
 
 fn rig() -> &'static Rig {
@@ -43,6 +43,13 @@ fn popts() -> PointOptions {
     PointOptions::default()
 }
 
+/// The options of the builder's continuation step: full Newton steps from a warm start.
+fn popts_warm() -> PointOptions {
+    let mut p = PointOptions::default();
+    p.newton.relaxation = Relaxation::fixed(1.0);
+    p
+}
+
 /// Largest |a − b| / scale over the bearing values of two records, with per-field scales:
 /// the largest magnitude of that field over the bearings (so near-zero entries such as an
 /// off-diagonal K or a tiny γ are compared on the scale of their field).
@@ -74,16 +81,21 @@ fn max_rel_diff(a: &StateRecord, b: &StateRecord) -> f64 {
 
 #[test]
 fn tiny_grid_reproduces_the_continuation_bit_for_bit() {
-    // The builder's forward pass is Rig::solve warm-started from the previous load of the
-    // column, on one film set per column: replaying that chain gives identical bits.
+    // The builder's forward pass is Rig::solve warm-started (full Newton steps) from the
+    // previous load of the column, on one film set per column: replaying that chain gives
     let db = tiny();
     assert_eq!(db.converged_states(), LOADS.len() * SPEEDS.len());
     for (j, &speed) in SPEEDS.iter().enumerate() {
         let mut films = rig().films(speed).unwrap();
         let mut prev: Option<EquilibriumState> = None;
         for (i, &load) in LOADS.iter().enumerate() {
+            let p = if prev.is_some() {
+                popts_warm()
+            } else {
+                popts()
+            };
             let s = rig()
-                .solve(&mut films, load, speed, prev.as_ref(), &popts())
+                .solve(&mut films, load, speed, prev.as_ref(), &p)
                 .unwrap();
             assert_eq!(
                 db.state(i, j).unwrap(),
@@ -231,8 +243,10 @@ fn failed_points_are_recovered_from_the_converged_neighbour_above() {
     let mut films = rig().films(1000.0).unwrap();
     assert!(rig().solve(&mut films, -14.0, 1000.0, None, &p).is_err());
     let above = rig().solve(&mut films, -12.0, 1000.0, None, &p).unwrap();
+    let mut p_warm = p.clone();
+    p_warm.newton.relaxation = Relaxation::fixed(1.0);
     let warm = rig()
-        .solve(&mut films, -14.0, 1000.0, Some(&above), &p)
+        .solve(&mut films, -14.0, 1000.0, Some(&above), &p_warm)
         .unwrap();
     let col = solve_column(rig(), &[-14.0, -12.0], 1000.0, &opts);
     assert!(col[0].converged && col[1].converged);
@@ -303,4 +317,103 @@ fn bad_axes_and_shards_are_errors() {
         ),
         Err(DbError::BadLambda(_))
     ));
+}
+
+fn scratch_dir(tag: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("rotorlab-dbb-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn rotorlab(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rotorlab"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn cli_build_db_shards_merge_to_the_library_build() {
+    let dir = scratch_dir("cli");
+    let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    let axes = ["--loads", "0:20:3", "--speeds", "2000:6000:3"];
+    let full = path("full.rldb");
+    let _ = std::fs::remove_file(&full);
+    let mut args = vec!["build-db", "--threads", "2", "--json", "--out", &full];
+    args.extend(axes);
+    let out = rotorlab(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["states"], 9);
+    assert_eq!(v["converged_states"], 9);
+    // The CLI (rayon pool) writes exactly what the serial library build produces.
+    let lib = build_database(
+        rig(),
+        &[0.0, 10.0, 20.0],
+        &[2000.0, 4000.0, 6000.0],
+        Shard::FULL,
+        &BuildOptions::default(),
+        &mut |_| {},
+    )
+    .unwrap();
+    assert!(std::fs::read(&full).unwrap() == lib.to_bytes());
+    // Refuses to overwrite; --skip-existing keeps the file and succeeds.
+    assert!(!rotorlab(&args).status.success());
+    let mut skip = args.clone();
+    skip.push("--skip-existing");
+    assert!(rotorlab(&skip).status.success());
+    // Two shards on one thread each, merged: byte-identical.
+    let shards: Vec<String> = (0..2).map(|i| path(&format!("s{i}.rldb"))).collect();
+    for (i, s) in shards.iter().enumerate() {
+        let _ = std::fs::remove_file(s);
+        let spec = format!("{i}/2");
+        let mut a = vec!["build-db", "--threads", "1", "--shard", &spec, "--out", s];
+        a.extend(axes);
+        let out = rotorlab(&a);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let merged = path("merged.rldb");
+    let _ = std::fs::remove_file(&merged);
+    let out = rotorlab(&["merge-db", &merged, &shards[1], &shards[0]]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read(&merged).unwrap() == std::fs::read(&full).unwrap());
+    // Bad axis specifications are errors.
+    let out = rotorlab(&[
+        "build-db",
+        "--loads",
+        "0:30",
+        "--speeds",
+        "1000:8000:2",
+        "--out",
+        &path("x.rldb"),
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("START:STOP:COUNT"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn fine_continuation_steps_take_fewer_iterations_than_cold_starts() {
+    // On the paper's 0.1 N load step, full Newton steps from the neighbour converge in fewer
+    // iterations than the damped cold start (this is what makes the full grid affordable).
+    let col = solve_column(rig(), &[10.0, 10.1, 10.2], 3000.0, &BuildOptions::default());
+    eprintln!(
+        "iterations {:?}",
+        col.iter().map(|c| c.iterations).collect::<Vec<_>>()
+    );
+    assert!(col.iter().all(|c| c.converged && c.residual < 1e-5));
+    assert!(col[1].iterations < col[0].iterations);
+    assert!(col[2].iterations < col[0].iterations);
 }

@@ -5,7 +5,8 @@
 //! `rotorlab build-db` runs [`solve_column`] on a thread pool over the speed columns.
 //!
 //! Per column Ω_j the builder solves the loads in increasing order, each warm-started from the
-//! last converged load of the column (continuation). A point that fails is retried cold (the
+//! last converged load of the column (continuation, full Newton steps by default, see
+//! [`BuildOptions::warm_relaxation`]). A point that fails is retried cold (the
 //! equilibrium solver's own single-bearing seeds); points that still fail are retried, after
 //! the forward pass, from the nearest converged neighbour above them, descending, so that one
 //! recovered point can seed the next one down. A point that fails every attempt becomes an
@@ -18,7 +19,8 @@ use std::borrow::Cow;
 
 use super::{BearingRecord, Database, DatabaseMeta, DbError, Shard, StateRecord};
 use crate::equilibrium::{
-    EquilibriumError, EquilibriumState, HydrodynamicFilms, NewtonOptions, PointOptions, Rig,
+    EquilibriumError, EquilibriumState, HydrodynamicFilms, NewtonOptions, PointOptions, Relaxation,
+    Rig,
 };
 use crate::film::Grid;
 use crate::rotor::RotorModel;
@@ -33,23 +35,35 @@ pub struct BuildOptions {
     pub lambda: f64,
     /// Newton controls of every coupled solve (eq. 14 tolerances, relaxation, limit).
     pub newton: NewtonOptions,
+    /// Step relaxation of a solve warm-started from a neighbouring converged state. Default:
+    /// full Newton steps ([`Relaxation::fixed`]`(1.0)`) — from a state one grid step away
+    /// Newton converges in 2–3 iterations instead of the 5 that the damped start
+    /// (`newton.relaxation`, the paper's 0.4 growing) takes. A warm solve that fails is
+    /// retried from the same start with `newton.relaxation` before anything else. `None`:
+    /// `newton.relaxation` for warm solves too.
+    pub warm_relaxation: Option<Relaxation>,
 }
 
 impl Default for BuildOptions {
-    /// The rig's own grid, λ = [`super::DEFAULT_LAMBDA`], default Newton options.
+    /// The rig's own grid, λ = [`super::DEFAULT_LAMBDA`], default Newton options, full Newton
+    /// steps from warm starts.
     fn default() -> Self {
         Self {
             grid: None,
             lambda: super::DEFAULT_LAMBDA,
             newton: NewtonOptions::default(),
+            warm_relaxation: Some(Relaxation::fixed(1.0)),
         }
     }
 }
 
 impl BuildOptions {
-    fn point_options(&self) -> PointOptions {
+    fn point_options(&self, relaxation: Option<Relaxation>) -> PointOptions {
         PointOptions {
-            newton: self.newton,
+            newton: NewtonOptions {
+                relaxation: relaxation.unwrap_or(self.newton.relaxation),
+                ..self.newton
+            },
             lambda: self.lambda,
             coefficients: true,
             pressure_field: false,
@@ -65,7 +79,7 @@ impl BuildOptions {
         format!(
             "rotorlab {} build-db; film grid {}x{}; lambda {}; newton tol_rel {:e}, tol_abs {:e}, \
              tol_closure {:e}, max_iterations {}, relaxation {}/{}/{}, film_moments {}; \
-             continuation along load, cold and neighbour retries",
+             continuation along load (warm relaxation {}), cold and neighbour retries",
             crate::VERSION,
             g.n_theta,
             g.n_z,
@@ -77,7 +91,12 @@ impl BuildOptions {
             n.relaxation.initial,
             n.relaxation.max,
             n.relaxation.growth,
-            n.film_moments
+            n.film_moments,
+            self.warm_relaxation
+                .map_or("as cold".to_string(), |r| format!(
+                    "{}/{}/{}",
+                    r.initial, r.max, r.growth
+                ))
         )
     }
 }
@@ -210,18 +229,21 @@ pub fn solve_column_with_progress(
             return vec![StateRecord::unconverged(n_bearings); loads.len()];
         }
     };
-    let popts = opts.point_options();
+    let popts = opts.point_options(None);
+    let popts_warm = opts.point_options(opts.warm_relaxation);
     // Solve order: increasing load (stable for equal loads).
     let mut order: Vec<usize> = (0..loads.len()).collect();
     order.sort_by(|&a, &b| loads[a].total_cmp(&loads[b]));
 
     let mut solved: Vec<Option<EquilibriumState>> = vec![None; loads.len()];
     let mut last_error: Vec<Option<EquilibriumError>> = vec![None; loads.len()];
-    let attempt = |films: &mut HydrodynamicFilms,
-                   k: usize,
-                   warm: Option<&EquilibriumState>|
+    // One solve; a failure or a non-finite residual is an error.
+    let solve = |films: &mut HydrodynamicFilms,
+                 k: usize,
+                 warm: Option<&EquilibriumState>,
+                 p: &PointOptions|
      -> Result<EquilibriumState, EquilibriumError> {
-        rig.solve(films, loads[k], speed_rpm, warm, &popts)
+        rig.solve(films, loads[k], speed_rpm, warm, p)
             .and_then(|s| {
                 if state_record(&s).converged {
                     Ok(s)
@@ -229,6 +251,18 @@ pub fn solve_column_with_progress(
                     Err(EquilibriumError::Model("non-finite residual".into()))
                 }
             })
+    };
+    // From a warm start: full steps, then the damped relaxation (cold: damped only).
+    let attempt = |films: &mut HydrodynamicFilms,
+                   k: usize,
+                   warm: Option<&EquilibriumState>|
+     -> Result<EquilibriumState, EquilibriumError> {
+        match warm {
+            Some(_) if popts_warm != popts => {
+                solve(films, k, warm, &popts_warm).or_else(|_| solve(films, k, warm, &popts))
+            }
+            _ => solve(films, k, warm, &popts),
+        }
     };
 
     // Forward pass: continuation from the last converged load, then cold.
