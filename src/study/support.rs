@@ -23,12 +23,14 @@ pub struct LoadColumn {
 }
 
 /// The builder options equivalent to the study's point options (same λ and Newton
-/// controls, the rig's own film grid).
+/// controls, the rig's own film grid, the builder's default warm-start relaxation — the
+/// shipped database's settings when the point options are the defaults).
 pub fn build_options(opts: &PointOptions) -> BuildOptions {
     BuildOptions {
         grid: None,
         lambda: opts.lambda,
         newton: opts.newton,
+        ..BuildOptions::default()
     }
 }
 
