@@ -452,12 +452,16 @@ fn main() {
         }
         println!();
     }
-    let c1 = all.iter().all(|c| c.len() >= 3);
+    if !campbell_on {
+        println!("    => skipped (--no-campbell)");
+    }
+    let c1 = campbell_on && all.iter().all(|c| c.len() >= 3);
     let first_ok = all.iter().all(|c| {
         c.first()
             .is_some_and(|x| (2500.0..=3500.0).contains(&x.rpm))
     });
-    println!(
+    if campbell_on {
+        println!(
         "    => {} (>= 3 counted crossings, zeta < {ZETA_CRITICAL_MAX}, at both loads: a pair and one more branch){}",
         verdict(c1),
         if first_ok {
@@ -466,6 +470,7 @@ fn main() {
             "; first crossing outside 2500-3500 rpm"
         }
     );
+    }
 
     // 2. Convergence grid.
     println!("\n[2] convergence, F 0-30 N x 1000-8000 rpm");
