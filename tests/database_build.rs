@@ -109,12 +109,13 @@ fn tiny_grid_reproduces_the_continuation_bit_for_bit() {
 
 #[test]
 fn tiny_grid_matches_cold_direct_solves_at_its_nodes() {
-    // Each node against an independent cold solve. Both are converged to r_rel < 1e-5
-    // (eq. 14), and Newton converges quadratically, so the last step leaves residuals far
-    // below that (1e-12 … 1e-15 at these states); the two iterates then agree to round-off
-    // amplified by the conditioning of the coupled system. 1e-6 of each field's scale (and
-    // 1e-6·π on the angles) is five orders above the largest difference seen (1.2e-11) and three
-    // below the 0.1 % at which a wrong warm start or a mixed-up cell would show.
+    // Each node against an independent cold solve. Both stop on eq. 14's r_rel < 1e-5, so
+    // two solves of the same state (one warm, one cold) may stop at different iterates below
+    // that bound: their fields differ by up to the stopping residual amplified by the
+    // conditioning of the coupled system. On the default rig the largest difference seen is
+    // 1.2e-5 of a field's scale (on Rig A, where the last Newton step over-shot the bound by
+    // far, 1.2e-11). 1e-4 of each field's scale (and 1e-4·π on the angles) is an order below
+    // the > 1e-3 by which neighbouring cells differ, so a mixed-up cell still fails.
     let db = tiny();
     let mut worst = 0.0f64;
     for (j, &speed) in SPEEDS.iter().enumerate() {
@@ -128,7 +129,7 @@ fn tiny_grid_matches_cold_direct_solves_at_its_nodes() {
             assert!(stored.converged && stored.residual < 1e-5);
             let d = max_rel_diff(stored, &rec);
             worst = worst.max(d);
-            assert!(d < 1e-6, "cell ({i}, {j}): relative difference {d:e}");
+            assert!(d < 1e-4, "cell ({i}, {j}): relative difference {d:e}");
             // And the cells really differ from each other (the comparison can fail).
             if i > 0 {
                 assert!(max_rel_diff(stored, db.state(i - 1, j).unwrap()) > 1e-3);
@@ -226,9 +227,9 @@ fn a_column_comes_back_in_the_order_of_its_loads() {
 
 #[test]
 fn failed_points_are_recovered_from_the_converged_neighbour_above() {
-    // With an iteration limit of 6, a cold solve at −14 N and 1000 rpm fails (without the
-    // limit it reports 6 iterations) while −12 N converges cold (5); the recovery pass then
-    // solves −14 N warm from the −12 N state, exactly as a direct warm solve does.
+    // With an iteration limit of 6, a cold solve at −24 N and 1000 rpm on the default rig fails
+    // (without the limit it reports 6 iterations) while −22 N converges cold (5); the recovery
+    // pass then solves −24 N warm from the −22 N state, exactly as a direct warm solve does.
     let opts = BuildOptions {
         newton: NewtonOptions {
             max_iterations: 6,
@@ -241,14 +242,14 @@ fn failed_points_are_recovered_from_the_converged_neighbour_above() {
         ..PointOptions::default()
     };
     let mut films = rig().films(1000.0).unwrap();
-    assert!(rig().solve(&mut films, -14.0, 1000.0, None, &p).is_err());
-    let above = rig().solve(&mut films, -12.0, 1000.0, None, &p).unwrap();
+    assert!(rig().solve(&mut films, -24.0, 1000.0, None, &p).is_err());
+    let above = rig().solve(&mut films, -22.0, 1000.0, None, &p).unwrap();
     let mut p_warm = p.clone();
     p_warm.newton.relaxation = Relaxation::fixed(1.0);
     let warm = rig()
-        .solve(&mut films, -14.0, 1000.0, Some(&above), &p_warm)
+        .solve(&mut films, -24.0, 1000.0, Some(&above), &p_warm)
         .unwrap();
-    let col = solve_column(rig(), &[-14.0, -12.0], 1000.0, &opts);
+    let col = solve_column(rig(), &[-24.0, -22.0], 1000.0, &opts);
     assert!(col[0].converged && col[1].converged);
     assert_eq!(col[1], state_record(&above));
     assert_eq!(col[0], state_record(&warm));

@@ -212,9 +212,13 @@ fn end_load_strengthens_j4_and_weakens_j1_and_j3() {
 
 #[test]
 fn warm_start_and_paper_relaxation_reach_the_same_state() {
+    // All three solves stop on a tighter r_rel (1e-10 instead of eq. 14's 1e-5): two
+    // iterates that both merely satisfy 1e-5 may differ by ~1e-5 in ε on this flexible rig,
+    // and the claim here is that the paths lead to the same state, not where they stop.
     let rig = Rig::default_rig().unwrap();
     let mut films = rig.films(3000.0).unwrap();
-    let opts = PointOptions::default();
+    let mut opts = PointOptions::default();
+    opts.newton.tol_rel = 1e-10;
     let cold = rig.solve(&mut films, 20.0, 3000.0, None, &opts).unwrap();
     let near = rig.solve(&mut films, 19.0, 3000.0, None, &opts).unwrap();
     let warm = rig
@@ -223,6 +227,7 @@ fn warm_start_and_paper_relaxation_reach_the_same_state() {
     let paper = PointOptions {
         newton: NewtonOptions {
             relaxation: Relaxation::fixed(0.4),
+            tol_rel: 1e-10,
             ..NewtonOptions::default()
         },
         ..PointOptions::default()

@@ -480,7 +480,10 @@ fn reduced_modal_analysis_matches_the_full_solve_on_the_default_rig() {
     let asm = Assembly::new(&RotorModel::default_rig()).unwrap();
     let speed = 3000.0 * std::f64::consts::PI / 30.0;
     // Light and heavy support damping (N s/m); basis sizes 30 and 20 with their
-    // tolerances on |Δλ|/|λ|, |Δζ| and 1 − cMAC (about 5× the measured worst case).
+    // tolerances on |Δλ|/|λ|, |Δζ| and 1 − cMAC (about 5× the measured worst case on the
+    // default rig: |Δλ|/|λ| 7.4e-6 / 3.0e-5, |Δζ| 4.9e-7 / 1.2e-6, 1 − cMAC 1.05e-4 for both
+    // bases — the cMAC is limited by a close FW/BW pair on isotropic supports, whose shapes
+    // mix slightly, not by the truncation).
     for cj in [300.0, 3000.0] {
         let extra: Vec<_> = asm
             .journals
@@ -488,7 +491,7 @@ fn reduced_modal_analysis_matches_the_full_solve_on_the_default_rig() {
             .map(|j| SupportCoefficients::isotropic(j.node, 3e6, cj))
             .collect();
         let full = modal_analysis(&asm, speed, &extra, ModalMethod::Full).unwrap();
-        for (n_basis, tol_l, tol_z, tol_c) in [(30, 1e-5, 3e-6, 1e-6), (20, 3e-4, 6e-5, 3e-5)] {
+        for (n_basis, tol_l, tol_z, tol_c) in [(30, 4e-5, 3e-6, 5e-4), (20, 1.5e-4, 6e-6, 5e-4)] {
             let red =
                 modal_analysis(&asm, speed, &extra, ModalMethod::Reduced { n_basis }).unwrap();
             for (a, b) in full.modes.iter().zip(&red.modes).take(8) {
