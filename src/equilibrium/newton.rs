@@ -37,6 +37,17 @@ pub trait JournalFilms {
     fn clearance(&self, i: usize) -> f64;
     /// Film reaction of journal `i` at `u` = [x, y, S_x, S_y].
     fn reaction(&mut self, i: usize, u: [f64; 4]) -> Result<FilmReaction, EquilibriumError>;
+    /// Film force and moment of journal `i` at `u` when the Jacobian is not needed (yet):
+    /// the returned `jacobian` is unspecified (zeros, say). Defaults to the full reaction.
+    fn force(&mut self, i: usize, u: [f64; 4]) -> Result<FilmReaction, EquilibriumError> {
+        self.reaction(i, u)
+    }
+    /// ∂[F_x, F_y, M_φx, M_φy] / ∂[x, y, S_x, S_y] of journal `i` at `u` (implementations
+    /// may make this cheap right after [`JournalFilms::force`] at the same `u`). Defaults to
+    /// the full reaction's Jacobian.
+    fn tangent(&mut self, i: usize, u: [f64; 4]) -> Result<[[f64; 4]; 4], EquilibriumError> {
+        Ok(self.reaction(i, u)?.jacobian)
+    }
 }
 
 /// How the Newton step is damped.
@@ -89,6 +100,17 @@ pub struct NewtonOptions {
     pub h_floor: f64,
     /// Whether film moments enter the rotational journal DOFs (not in the paper's eq. 3).
     pub film_moments: bool,
+    /// Keep the factorised Newton matrix for the next step while the residual falls at
+    /// least half as fast as the relaxed linear model predicts (‖r‖ ≤ (1 − ω/2) ‖r₀‖, no
+    /// backtracking); otherwise (and with `false`, every step) the film tangents are
+    /// recomputed. Saves the tangent solves of most iterations of a warm start; stopping
+    /// rules and hence the converged state are unchanged.
+    #[serde(default = "yes")]
+    pub reuse_jacobian: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl Default for NewtonOptions {
@@ -101,6 +123,7 @@ impl Default for NewtonOptions {
             max_iterations: 200,
             h_floor: 2e-3,
             film_moments: false,
+            reuse_jacobian: true,
         }
     }
 }
@@ -138,7 +161,7 @@ pub struct CondensedShaft {
 pub struct NewtonOutcome {
     /// Final journal DOFs.
     pub u_b: DVector<f64>,
-    /// Film reactions at `u_b`.
+    /// Film reactions at `u_b` (with their Jacobians at `u_b`).
     pub reactions: Vec<FilmReaction>,
     /// Iteration history.
     pub history: Vec<IterationRecord>,
@@ -155,8 +178,8 @@ impl CondensedShaft {
     }
 }
 
-/// Evaluates all films at `u_b`; `None` if a film rejects the state (contact) or its film is
-/// thinner than `h_floor`.
+/// Evaluates the forces of all films at `u_b` (Jacobians unspecified, see [`tangents`]); an
+/// error if a film rejects the state (contact) or its film is thinner than `h_floor`.
 fn evaluate<F: JournalFilms>(
     shaft: &CondensedShaft,
     films: &mut F,
@@ -167,7 +190,7 @@ fn evaluate<F: JournalFilms>(
     let mut out = Vec::with_capacity(films.count());
     for i in 0..films.count() {
         let u = [u_b[4 * i], u_b[4 * i + 2], s[2 * i], s[2 * i + 1]];
-        let r = films.reaction(i, u)?;
+        let r = films.force(i, u)?;
         if r.h_min.is_nan() || r.h_min <= h_floor {
             return Err(EquilibriumError::FilmContact {
                 journal: i,
@@ -177,6 +200,21 @@ fn evaluate<F: JournalFilms>(
         out.push(r);
     }
     Ok(out)
+}
+
+/// Fills the Jacobians of `reactions` (evaluated at `u_b`).
+fn tangents<F: JournalFilms>(
+    shaft: &CondensedShaft,
+    films: &mut F,
+    u_b: &DVector<f64>,
+    reactions: &mut [FilmReaction],
+) -> Result<(), EquilibriumError> {
+    let s = &shaft.a * u_b + &shaft.s0;
+    for (i, r) in reactions.iter_mut().enumerate() {
+        let u = [u_b[4 * i], u_b[4 * i + 2], s[2 * i], s[2 * i + 1]];
+        r.jacobian = films.tangent(i, u)?;
+    }
+    Ok(())
 }
 
 fn residual(
@@ -241,13 +279,19 @@ pub fn solve<F: JournalFilms>(
     let mut history = Vec::new();
     let mut omega = opts.relaxation.initial;
     let mut last_closure = f64::INFINITY;
-    for _ in 0..opts.max_iterations {
+    // The factorised Newton matrix, and whether `reactions` carry their Jacobians at `u`.
+    let mut newton_lu = None;
+    let mut fresh = false;
+    while history.len() < opts.max_iterations {
         let r_abs = r.norm();
         let r_rel = r_abs / norm_ref;
         if !r_abs.is_finite() {
             break;
         }
         if r_abs < opts.tol_abs || (r_rel < opts.tol_rel && last_closure < opts.tol_closure) {
+            if !fresh {
+                tangents(shaft, films, &u, &mut reactions)?;
+            }
             return Ok(NewtonOutcome {
                 u_b: u,
                 reactions,
@@ -256,8 +300,22 @@ pub fn solve<F: JournalFilms>(
                 residual_abs: r_abs,
             });
         }
-        let j = jacobian(shaft, &reactions, opts.film_moments);
-        let Some(step) = j.lu().solve(&(-&r)) else {
+        // Whether the matrix is a kept one, not built from the tangents at u.
+        let stale = newton_lu.is_some();
+        let lu = match newton_lu.take() {
+            Some(lu) => lu,
+            None => {
+                if !fresh {
+                    tangents(shaft, films, &u, &mut reactions)?;
+                    fresh = true;
+                }
+                jacobian(shaft, &reactions, opts.film_moments).lu()
+            }
+        };
+        let Some(step) = lu.solve(&(-&r)) else {
+            if stale {
+                continue; // retry with the tangents at u
+            }
             return Err(EquilibriumError::NotConverged {
                 iterations: history.len(),
                 residual_rel: r_rel,
@@ -284,6 +342,9 @@ pub fn solve<F: JournalFilms>(
             w *= 0.5;
         }
         let Some((trial, rx, rt, w)) = accepted else {
+            if stale {
+                continue; // the old matrix pointed the wrong way: retry with fresh tangents
+            }
             return Err(EquilibriumError::NotConverged {
                 iterations: history.len(),
                 residual_rel: r_rel,
@@ -305,7 +366,12 @@ pub fn solve<F: JournalFilms>(
             relaxation: w,
             closure,
         });
-        omega = if rt.norm() < r_abs {
+        let decreased = rt.norm() < r_abs;
+        // Keep the matrix while the step did what the relaxed linear model promised.
+        if opts.reuse_jacobian && w == omega && rt.norm() <= (1.0 - 0.5 * w) * r_abs {
+            newton_lu = Some(lu);
+        }
+        omega = if decreased {
             (w * opts.relaxation.growth).min(opts.relaxation.max)
         } else {
             w
@@ -314,6 +380,7 @@ pub fn solve<F: JournalFilms>(
         u = trial;
         reactions = rx;
         r = rt;
+        fresh = false;
     }
     let r_abs = r.norm();
     Err(EquilibriumError::NotConverged {
@@ -453,8 +520,10 @@ mod tests {
     #[test]
     fn fixed_relaxation_is_linear_and_adaptive_is_faster() {
         let shaft = toy_shaft();
+        // Exact Newton steps (a kept, older matrix may overshoot and beat the bound below).
         let fixed = NewtonOptions {
             relaxation: Relaxation::fixed(0.4),
+            reuse_jacobian: false,
             ..NewtonOptions::default()
         };
         let slow = solve(&shaft, &mut film(), DVector::zeros(8), &fixed).unwrap();
@@ -473,6 +542,60 @@ mod tests {
             .all(|h| (h.relaxation - 0.4).abs() < 1e-15));
         assert!(fast.history.len() < slow.history.len());
         assert!((&slow.u_b - &fast.u_b).norm() < 1e-4 * slow.u_b.norm());
+    }
+
+    /// Counts the evaluations of a film model.
+    struct Counting<F> {
+        inner: F,
+        reactions: usize,
+    }
+
+    impl<F: JournalFilms> JournalFilms for Counting<F> {
+        fn count(&self) -> usize {
+            self.inner.count()
+        }
+        fn clearance(&self, i: usize) -> f64 {
+            self.inner.clearance(i)
+        }
+        fn reaction(&mut self, i: usize, u: [f64; 4]) -> Result<FilmReaction, EquilibriumError> {
+            self.reactions += 1;
+            self.inner.reaction(i, u)
+        }
+    }
+
+    #[test]
+    fn kept_newton_matrix_saves_tangents_and_reaches_the_same_state() {
+        let shaft = toy_shaft();
+        let every = NewtonOptions {
+            reuse_jacobian: false,
+            ..NewtonOptions::default()
+        };
+        let mut a = Counting {
+            inner: film(),
+            reactions: 0,
+        };
+        let mut b = Counting {
+            inner: film(),
+            reactions: 0,
+        };
+        let exact = solve(&shaft, &mut a, DVector::zeros(8), &every).unwrap();
+        let kept = solve(&shaft, &mut b, DVector::zeros(8), &NewtonOptions::default()).unwrap();
+        // The default trait methods make every force and tangent a full reaction: the kept
+        // matrix needs fewer tangents (2 journals each) for at most a few more forces.
+        let (n_exact, n_kept) = (exact.history.len(), kept.history.len());
+        assert!(
+            b.reactions < a.reactions,
+            "{} vs {}",
+            b.reactions,
+            a.reactions
+        );
+        assert!(n_kept <= n_exact + 3, "{n_kept} vs {n_exact}");
+        assert!((&exact.u_b - &kept.u_b).norm() < 1e-4 * exact.u_b.norm());
+        // The returned reactions carry their Jacobians at the final state.
+        let inputs = journal_inputs(&shaft, &kept.u_b, 2);
+        for (i, r) in kept.reactions.iter().enumerate() {
+            assert_eq!(r.jacobian, film().reaction(i, inputs[i]).unwrap().jacobian);
+        }
     }
 
     #[test]

@@ -165,15 +165,16 @@ impl Rig {
         for (i, u) in inputs.iter().enumerate() {
             let state = films.state(i, *u);
             let b = films.bearing(i).clone();
-            let omega = films.omega_rad_s;
-            let solver = films.solver(i);
+            // Both reuse the last Newton evaluation of this state where they can.
             let (sol, k, c) = if opts.coefficients {
-                let (sol, co) = solver.coefficients(&state, omega)?;
+                let (sol, co) = films.coefficients(i, &state)?;
                 (sol, co.k, co.c)
             } else {
-                (solver.solve(&state, omega)?, [[0.0; 2]; 2], [[0.0; 2]; 2])
+                (films.solve_at(i, &state)?, [[0.0; 2]; 2], [[0.0; 2]; 2])
             };
-            let pressure = opts.pressure_field.then(|| solver.pressure_field_pa());
+            let pressure = opts
+                .pressure_field
+                .then(|| films.solver(i).pressure_field_pa());
             bearings.push(BearingState::new(
                 &self.system.names[i],
                 self.system.nodes[i],

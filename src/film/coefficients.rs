@@ -3,6 +3,7 @@
 //! moment with respect to displacement, slope and their rates) from the factorised
 //! Reynolds matrix.
 
+use super::bearing::Cavitation;
 use super::error::FilmError;
 use super::forces::{check_omega, integrate_field, FilmSolution};
 use super::geometry::JournalState;
@@ -100,6 +101,54 @@ impl FilmJacobian {
     }
 }
 
+impl FilmJacobian {
+    /// The eight coefficients of eq. 16 from this tangent, with the load of `base` (the
+    /// solution at the same state) for the dimensionless forms.
+    pub fn coefficients(
+        &self,
+        base: &FilmSolution,
+        clearance_m: f64,
+        omega_rad_s: f64,
+    ) -> DynamicCoefficients {
+        DynamicCoefficients::new(
+            self.stiffness(),
+            self.damping(),
+            base.load_capacity_n,
+            clearance_m,
+            omega_rad_s,
+        )
+    }
+}
+
+/// How the eight dynamic coefficients of eq. 16 are obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CoefficientMethod {
+    /// Centred differences with the paper's baseline steps (eq. 16 as written): four
+    /// factorisations and nine solves.
+    #[default]
+    CentredDifferences,
+    /// The exact tangent of the discrete model (one factorisation, eight right-hand sides):
+    /// the limit of the centred differences as the steps go to zero; within 3e-4 of them
+    /// for half-Sommerfeld films. Reynolds-model films use centred differences regardless
+    /// (their tangent holds the cavitated set fixed and differs by up to ~0.2 %).
+    Tangent,
+}
+
+/// Spin speed must be finite and non-zero (the coefficient steps and the dimensionless
+/// damping scale with |Ω|).
+fn check_nonzero_omega(omega_rad_s: f64) -> Result<(), FilmError> {
+    check_omega(omega_rad_s)?;
+    if omega_rad_s == 0.0 {
+        return Err(FilmError::InvalidParameter {
+            name: "omega_rad_s",
+            value: omega_rad_s,
+            reason: "must be non-zero for dimensionless coefficient steps",
+        });
+    }
+    Ok(())
+}
+
 /// −J with rows/columns mapped from [x, y, S_x, S_y] to [x, φx, y, φy].
 fn reorder(j: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     const MAP: [usize; 4] = [0, 2, 1, 3];
@@ -144,14 +193,7 @@ impl FilmSolver {
         omega_rad_s: f64,
         options: &CoefficientOptions,
     ) -> Result<(FilmSolution, DynamicCoefficients), FilmError> {
-        check_omega(omega_rad_s)?;
-        if omega_rad_s == 0.0 {
-            return Err(FilmError::InvalidParameter {
-                name: "omega_rad_s",
-                value: omega_rad_s,
-                reason: "must be non-zero for dimensionless coefficient steps",
-            });
-        }
+        check_nonzero_omega(omega_rad_s)?;
         for (name, value) in [
             ("displacement_step", options.displacement_step),
             ("velocity_step", options.velocity_step),
@@ -228,6 +270,58 @@ impl FilmSolver {
         ))
     }
 
+    /// The eight coefficients of eq. 16 by the chosen method (see [`CoefficientMethod`]).
+    pub fn coefficients_by(
+        &mut self,
+        state: &JournalState,
+        omega_rad_s: f64,
+        method: CoefficientMethod,
+    ) -> Result<(FilmSolution, DynamicCoefficients), FilmError> {
+        match method {
+            CoefficientMethod::CentredDifferences => self.coefficients(state, omega_rad_s),
+            // The frozen-cavitated-set tangent of the Reynolds model differs from centred
+            // differences by up to ~0.2 % where the steps move the cavitation boundary
+            // (docs/validation.md): eq. 16 as written there.
+            CoefficientMethod::Tangent if self.bearing.cavitation == Cavitation::Reynolds => {
+                self.coefficients(state, omega_rad_s)
+            }
+            CoefficientMethod::Tangent => self.coefficients_from_tangent(state, omega_rad_s),
+        }
+    }
+
+    /// The eight coefficients K_ij = −∂F_i/∂x_j, C_ij = −∂F_i/∂ẋ_j (eq. 16) taken from the
+    /// exact tangent of the discrete model ([`FilmSolver::jacobian`]: one factorisation,
+    /// eight right-hand sides) instead of centred differences. They agree with eq. 16's
+    /// centred differences (baseline steps) to well within the paper's 0.2 % (see
+    /// docs/validation.md); for the Reynolds cavitation model the tangent holds the
+    /// cavitated set fixed.
+    pub fn coefficients_from_tangent(
+        &mut self,
+        state: &JournalState,
+        omega_rad_s: f64,
+    ) -> Result<(FilmSolution, DynamicCoefficients), FilmError> {
+        check_nonzero_omega(omega_rad_s)?;
+        let (base, jac) = self.jacobian(state, omega_rad_s)?;
+        Ok((
+            base,
+            jac.coefficients(&base, self.bearing.clearance_m, omega_rad_s),
+        ))
+    }
+
+    /// The exact tangent at the state of the last successful solve, from the factorisation
+    /// still held (no refactorisation): `None` if the solver's last solve was not of `state`
+    /// at `omega_rad_s` or its factor is no longer that state's.
+    pub(crate) fn jacobian_of_last_solve(
+        &mut self,
+        state: &JournalState,
+        omega_rad_s: f64,
+    ) -> Result<Option<FilmJacobian>, FilmError> {
+        if !self.factor_valid || self.last != Some((*state, omega_rad_s)) {
+            return Ok(None);
+        }
+        self.tangent_at_base(omega_rad_s).map(Some)
+    }
+
     /// The exact tangent of the discrete model at `state`: one factorisation and eight
     /// back-substitutions (A dP = ∂b − ∂A P for displacements and slopes, A dP = ∂b for
     /// their rates), integrated over the pressurised nodes.
@@ -237,6 +331,11 @@ impl FilmSolver {
         omega_rad_s: f64,
     ) -> Result<(FilmSolution, FilmJacobian), FilmError> {
         let base = self.solve(state, omega_rad_s)?;
+        Ok((base, self.tangent_at_base(omega_rad_s)?))
+    }
+
+    /// The 4 × 4 tangents at the state just solved (valid factor).
+    fn tangent_at_base(&mut self, omega_rad_s: f64) -> Result<FilmJacobian, FilmError> {
         let c_r = self.bearing.clearance_m;
         let mut jac = FilmJacobian {
             displacement: [[0.0; 4]; 4],
@@ -271,7 +370,7 @@ impl FilmSolver {
                 what: "film Jacobian",
             });
         }
-        Ok((base, jac))
+        Ok(jac)
     }
 
     /// d[F_x, F_y, M_φx, M_φy] along up to eight state directions at once, using the
@@ -339,5 +438,94 @@ impl FilmSolver {
             *col = integrate_field(self, &self.p, Some(&self.dp));
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::film::{Bearing, Cavitation};
+
+    /// Largest relative difference between tangent and centred-difference coefficients,
+    /// per coefficient, relative to the largest entry of the same 2 × 2 matrix (cross and
+    /// direct terms differ by an order of magnitude at small ε, so an entry-wise relative
+    /// measure would compare round-off of the small ones).
+    fn worst(a: &DynamicCoefficients, b: &DynamicCoefficients) -> f64 {
+        let rel = |x: &[[f64; 2]; 2], y: &[[f64; 2]; 2]| {
+            let scale = y.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            x.iter()
+                .flatten()
+                .zip(y.iter().flatten())
+                .fold(0.0f64, |m, (p, q)| m.max((p - q).abs() / scale))
+        };
+        rel(&a.k, &b.k).max(rel(&a.c, &b.c))
+    }
+
+    #[test]
+    fn tangent_coefficients_match_centred_differences_to_the_papers_tolerance() {
+        // The paper accepts coefficients whose step-size sensitivity is ≤ 0.2 %; the tangent
+        // is the zero-step limit of the centred differences, so it must agree to that too.
+        // Measured worst case (half-Sommerfeld, with and without a groove): 3.0e-4 at
+        // ε = 0.05, where the cavitation boundary cuts most cells; ≤ 1e-6 for ε ≥ 0.4.
+        let omega = 3000.0 * std::f64::consts::TAU / 60.0;
+        let table1 = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
+        let grooved = table1
+            .clone()
+            .with_groove(90f64.to_radians(), 20f64.to_radians());
+        let states = [
+            (0.05, 1.4, 0.0, 0.0),
+            (0.15, 1.2, 0.002, 1.0),
+            (0.4, 0.9, 0.0, 0.0),
+            (0.8, 0.7, 0.002, 1.2),
+            (0.9, 0.5, 0.004, 2.0),
+        ];
+        let mut overall = 0.0f64;
+        for bearing in [table1.clone(), grooved] {
+            let mut solver = FilmSolver::new(&bearing).unwrap();
+            for &(eps, phi, tilt_deg, azimuth) in &states {
+                let state = JournalState::from_polar(eps, phi, f64::to_radians(tilt_deg), azimuth);
+                let (_, cd) = solver.coefficients(&state, omega).unwrap();
+                let (sol, tan) = solver
+                    .coefficients_by(&state, omega, CoefficientMethod::Tangent)
+                    .unwrap();
+                let d = worst(&tan, &cd);
+                overall = overall.max(d);
+                assert!(d < 2e-3, "ε = {eps}, tilt {tilt_deg}°: {d:.3e}");
+                assert!(d > 0.0, "the two methods are computed independently");
+                assert_eq!(tan.load_n, sol.load_capacity_n);
+                // The solver is left at the operating point either way.
+                assert_eq!(solver.pressure_field_pa(), {
+                    solver.solve(&state, omega).unwrap();
+                    solver.pressure_field_pa()
+                });
+            }
+        }
+        assert!(overall < 5e-4, "worst {overall:.3e}");
+        // Reynolds cavitation: the method falls back to eq. 16's centred differences.
+        let reynolds = table1.with_cavitation(Cavitation::Reynolds);
+        let mut solver = FilmSolver::new(&reynolds).unwrap();
+        let state = JournalState::from_polar(0.4, 0.9, 0.0, 0.0);
+        let (_, cd) = solver.coefficients(&state, omega).unwrap();
+        let (_, by) = solver
+            .coefficients_by(&state, omega, CoefficientMethod::Tangent)
+            .unwrap();
+        assert_eq!(cd, by);
+    }
+
+    #[test]
+    fn tangent_of_the_last_solve_reuses_the_factor_only_for_that_state() {
+        let omega = 300.0;
+        let bearing = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
+        let mut solver = FilmSolver::new(&bearing).unwrap();
+        let a = JournalState::from_polar(0.5, 1.0, 2e-5, 0.3);
+        let b = JournalState::from_polar(0.5, 1.1, 2e-5, 0.3);
+        let (_, full) = solver.jacobian(&a, omega).unwrap();
+        solver.solve(&a, omega).unwrap();
+        let reused = solver.jacobian_of_last_solve(&a, omega).unwrap().unwrap();
+        assert_eq!(reused, full);
+        assert!(solver.jacobian_of_last_solve(&b, omega).unwrap().is_none());
+        assert!(solver.jacobian_of_last_solve(&a, -omega).unwrap().is_none());
+        solver.coefficients(&a, omega).unwrap(); // leaves a stale factor behind
+        assert!(solver.jacobian_of_last_solve(&a, omega).unwrap().is_none());
     }
 }

@@ -26,7 +26,7 @@ pub mod reynolds;
 pub mod single;
 
 pub use bearing::{Bearing, Cavitation, Grid, Groove};
-pub use coefficients::{CoefficientOptions, DynamicCoefficients, FilmJacobian};
+pub use coefficients::{CoefficientMethod, CoefficientOptions, DynamicCoefficients, FilmJacobian};
 pub use error::FilmError;
 pub use forces::FilmSolution;
 pub use geometry::{film_thickness, FilmMinimum, JournalState};
