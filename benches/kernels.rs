@@ -156,6 +156,20 @@ fn film_solver(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // The portable band kernels (what wasm32 runs, there in simd128) on this CPU: the fair
+    // native baseline of the wasm/native ratio when the native figure uses AVX2 + FMA.
+    rotorlab::film::use_portable_kernels(true);
+    let mut portable = FilmSolver::new(&bearing).unwrap();
+    rotorlab::film::use_portable_kernels(false);
+    c.bench_function("film_static_solve_72x15_portable", |b| {
+        b.iter(|| portable.solve(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_coefficients_8_72x15_portable", |b| {
+        b.iter(|| portable.coefficients(black_box(&state), omega).unwrap())
+    });
+    c.bench_function("film_jacobian_4x4_72x15_portable", |b| {
+        b.iter(|| portable.jacobian(black_box(&state), omega).unwrap())
+    });
 }
 
 #[path = "../tests/plot_samples/mod.rs"]
@@ -193,6 +207,16 @@ fn equilibrium_point(c: &mut Criterion) {
     c.bench_function("equilibrium_point_warm", |b| {
         b.iter(|| {
             rig.solve(&mut films, black_box(12.5), 3000.0, Some(&near), &opts)
+                .unwrap()
+        })
+    });
+    // Portable band kernels (see film_solver), for the wasm/native comparison.
+    rotorlab::film::use_portable_kernels(true);
+    let mut portable = rig.films(3000.0).expect("films");
+    rotorlab::film::use_portable_kernels(false);
+    c.bench_function("equilibrium_point_warm_portable", |b| {
+        b.iter(|| {
+            rig.solve(&mut portable, black_box(12.5), 3000.0, Some(&near), &opts)
                 .unwrap()
         })
     });

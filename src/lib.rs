@@ -25,6 +25,9 @@ pub mod film;
 pub mod plot;
 pub mod rotor;
 pub mod web;
+/// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
+#[cfg(target_arch = "wasm32")]
+pub mod web_bench;
 
 /// The crate version, as built.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -9,7 +9,7 @@ use super::newton::{FilmReaction, JournalFilms};
 use super::EquilibriumError;
 use crate::film::{
     Bearing, CoefficientMethod, DynamicCoefficients, FilmError, FilmJacobian, FilmSolution,
-    FilmSolver, JournalState,
+    FilmSolver, JournalState, TangentParts,
 };
 
 /// The last evaluation of one journal's film.
@@ -18,6 +18,9 @@ struct Evaluation {
     state: JournalState,
     omega: f64,
     solution: FilmSolution,
+    /// ∂f/∂[x, y, S_x, S_y] once asked for.
+    displacement: Option<[[f64; 4]; 4]>,
+    /// The full tangent (displacements and rates) once asked for.
     jacobian: Option<FilmJacobian>,
 }
 
@@ -84,14 +87,40 @@ impl HydrodynamicFilms {
             state: *state,
             omega,
             solution,
+            displacement: None,
             jacobian: None,
         });
         Ok(solution)
     }
 
-    /// The exact tangent of journal `i` at `state`, from the factorisation of the last
-    /// solve when that was of `state`.
-    fn tangent_at(
+    /// ∂f/∂[x, y, S_x, S_y] of journal `i` at `state`, from the factorisation of the last
+    /// solve when that was of `state` (four right-hand sides).
+    fn displacement_tangent(
+        &mut self,
+        i: usize,
+        state: &JournalState,
+    ) -> Result<(FilmSolution, [[f64; 4]; 4]), FilmError> {
+        let omega = self.omega_rad_s;
+        if let Some(e) = self.last_of(i, state) {
+            if let Some(d) = e.displacement.or(e.jacobian.map(|j| j.displacement)) {
+                return Ok((e.solution, d));
+            }
+            let parts = TangentParts::Displacement;
+            if let Some(j) = self.solvers[i].jacobian_of_last_solve(state, omega, parts)? {
+                self.last[i] = Some(Evaluation {
+                    displacement: Some(j.displacement),
+                    ..e
+                });
+                return Ok((e.solution, j.displacement));
+            }
+        }
+        let (solution, j) = self.full_tangent(i, state)?;
+        Ok((solution, j.displacement))
+    }
+
+    /// The full tangent of journal `i` at `state`, reusing the last solve's factorisation and
+    /// an already computed displacement half where possible.
+    fn full_tangent(
         &mut self,
         i: usize,
         state: &JournalState,
@@ -101,7 +130,18 @@ impl HydrodynamicFilms {
             if let Some(j) = e.jacobian {
                 return Ok((e.solution, j));
             }
-            if let Some(j) = self.solvers[i].jacobian_of_last_solve(state, omega)? {
+            let parts = if e.displacement.is_some() {
+                TangentParts::Velocity
+            } else {
+                TangentParts::Both
+            };
+            if let Some(mut j) = self.solvers[i].jacobian_of_last_solve(state, omega, parts)? {
+                if let Some(d) = e.displacement {
+                    j = FilmJacobian {
+                        displacement: d,
+                        ..j
+                    };
+                }
                 self.last[i] = Some(Evaluation {
                     jacobian: Some(j),
                     ..e
@@ -114,6 +154,7 @@ impl HydrodynamicFilms {
             state: *state,
             omega,
             solution,
+            displacement: None,
             jacobian: Some(j),
         });
         Ok((solution, j))
@@ -132,7 +173,7 @@ impl HydrodynamicFilms {
         let method = self.coefficient_method;
         let reynolds = self.bearing(i).cavitation == crate::film::Cavitation::Reynolds;
         if method == CoefficientMethod::Tangent && !reynolds && omega != 0.0 && omega.is_finite() {
-            let (solution, j) = self.tangent_at(i, state)?;
+            let (solution, j) = self.full_tangent(i, state)?;
             let c = self.bearing(i).clearance_m;
             return Ok((solution, j.coefficients(&solution, c, omega)));
         }
@@ -142,6 +183,7 @@ impl HydrodynamicFilms {
             state: *state,
             omega,
             solution: out.0,
+            displacement: None,
             jacobian: None,
         });
         Ok(out)
@@ -178,11 +220,13 @@ impl JournalFilms for HydrodynamicFilms {
     fn reaction(&mut self, i: usize, u: [f64; 4]) -> Result<FilmReaction, EquilibriumError> {
         let state = self.state(i, u);
         let c = self.clearance(i);
-        let (sol, jac) = self.tangent_at(i, &state).map_err(|e| film_error(i, e))?;
+        let (sol, jac) = self
+            .displacement_tangent(i, &state)
+            .map_err(|e| film_error(i, e))?;
         Ok(FilmReaction {
             force: sol.force_n,
             moment: sol.moment_nm,
-            jacobian: jac.displacement,
+            jacobian: jac,
             h_min: sol.film_min_m / c,
         })
     }
@@ -201,8 +245,10 @@ impl JournalFilms for HydrodynamicFilms {
 
     fn tangent(&mut self, i: usize, u: [f64; 4]) -> Result<[[f64; 4]; 4], EquilibriumError> {
         let state = self.state(i, u);
-        let (_, jac) = self.tangent_at(i, &state).map_err(|e| film_error(i, e))?;
-        Ok(jac.displacement)
+        let (_, jac) = self
+            .displacement_tangent(i, &state)
+            .map_err(|e| film_error(i, e))?;
+        Ok(jac)
     }
 }
 

@@ -110,11 +110,23 @@ impl BandCholesky {
     }
 }
 
+/// Set by [`use_portable_kernels`]: new factorisations skip the AVX2 + FMA kernels.
+static PORTABLE_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// For benchmarks and tests: with `true`, film solvers created afterwards use the portable
+/// band kernels (the code wasm32 runs, there with simd128) even where AVX2 + FMA are
+/// available; `false` restores run-time detection. Results agree to round-off.
+pub fn use_portable_kernels(portable: bool) {
+    PORTABLE_ONLY.store(portable, std::sync::atomic::Ordering::Relaxed);
+}
+
 /// Whether the AVX2 + FMA kernels can run (x86-64 only, detected at run time).
 fn detect_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+        !PORTABLE_ONLY.load(std::sync::atomic::Ordering::Relaxed)
+            && std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
@@ -161,6 +173,12 @@ fn axpy<const FMA: bool>(dst: &mut [f64], src: &[f64], v: f64) {
         unsafe { axpy_avx2(dst, src, v) };
         return;
     }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        simd128::axpy(dst, src, v);
+        return;
+    }
+    #[allow(unreachable_code)]
     for (x, y) in dst.chunks_exact_mut(4).zip(src.chunks_exact(4)) {
         for l in 0..4 {
             x[l] -= v * y[l];
@@ -177,6 +195,12 @@ fn axpy2<const FMA: bool>(dst: &mut [f64], s0: &[f64], v0: f64, s1: &[f64], v1: 
         unsafe { axpy2_avx2(dst, s0, v0, s1, v1) };
         return;
     }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        simd128::axpy2(dst, s0, v0, s1, v1);
+        return;
+    }
+    #[allow(unreachable_code)]
     for ((x, y0), y1) in dst
         .chunks_exact_mut(4)
         .zip(s0.chunks_exact(4))
@@ -196,6 +220,11 @@ fn dot<const FMA: bool>(a: &[f64], b: &[f64]) -> f64 {
         // SAFETY: the FMA kernels are entered only after AVX2 and FMA were detected.
         return unsafe { dot_avx2(a, b) };
     }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        return simd128::dot(a, b);
+    }
+    #[allow(unreachable_code)]
     let mut acc = [0.0f64; 4];
     for (x, y) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
         for l in 0..4 {
@@ -267,6 +296,81 @@ unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
     }
     let pair = _mm_add_pd(_mm256_castpd256_pd128(acc), _mm256_extractf128_pd(acc, 1));
     _mm_cvtsd_f64(_mm_add_pd(pair, _mm_unpackhi_pd(pair, pair)))
+}
+
+/// The portable kernels in wasm32 simd128 (two f64 lanes, no FMA): the same operations in
+/// the same order as the scalar loops, so results are bit-for-bit those of the portable
+/// kernels natively. Compiled when the wasm build enables `simd128` (.cargo/config.toml).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd128 {
+    use core::arch::wasm32::{f64x2_add, f64x2_mul, f64x2_splat, f64x2_sub, v128, v128_load};
+    use core::arch::wasm32::{f64x2_extract_lane, v128_store};
+
+    /// dst −= v · src over whole groups of four.
+    #[inline(always)]
+    pub(super) fn axpy(dst: &mut [f64], src: &[f64], v: f64) {
+        let n = dst.len().min(src.len()) & !3;
+        let vv = f64x2_splat(v);
+        let (d, s) = (dst.as_mut_ptr(), src.as_ptr());
+        let mut i = 0;
+        while i < n {
+            // SAFETY: i + 4 ≤ n ≤ both lengths; v128 loads and stores need no alignment.
+            unsafe {
+                let (pd0, pd1) = (d.add(i) as *mut v128, d.add(i + 2) as *mut v128);
+                let y0 = v128_load(s.add(i) as *const v128);
+                let y1 = v128_load(s.add(i + 2) as *const v128);
+                v128_store(pd0, f64x2_sub(v128_load(pd0), f64x2_mul(vv, y0)));
+                v128_store(pd1, f64x2_sub(v128_load(pd1), f64x2_mul(vv, y1)));
+            }
+            i += 4;
+        }
+    }
+
+    /// dst −= v0 · s0 + v1 · s1 over whole groups of four.
+    #[inline(always)]
+    pub(super) fn axpy2(dst: &mut [f64], s0: &[f64], v0: f64, s1: &[f64], v1: f64) {
+        let n = dst.len().min(s0.len()).min(s1.len()) & !3;
+        let (w0, w1) = (f64x2_splat(v0), f64x2_splat(v1));
+        let (d, p0, p1) = (dst.as_mut_ptr(), s0.as_ptr(), s1.as_ptr());
+        let mut i = 0;
+        while i < n {
+            // SAFETY: i + 4 ≤ n ≤ all three lengths.
+            unsafe {
+                for o in [i, i + 2] {
+                    let pd = d.add(o) as *mut v128;
+                    let a = f64x2_mul(w0, v128_load(p0.add(o) as *const v128));
+                    let b = f64x2_mul(w1, v128_load(p1.add(o) as *const v128));
+                    v128_store(pd, f64x2_sub(v128_load(pd), f64x2_add(a, b)));
+                }
+            }
+            i += 4;
+        }
+    }
+
+    /// Σ a_i b_i over whole groups of four, four partial sums combined as the scalar code.
+    #[inline(always)]
+    pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
+        let n = a.len().min(b.len()) & !3;
+        let (pa, pb) = (a.as_ptr(), b.as_ptr());
+        // Lanes (0, 1) and (2, 3) of the scalar code's four partial sums.
+        let (mut lo, mut hi) = (f64x2_splat(0.0), f64x2_splat(0.0));
+        let mut i = 0;
+        while i < n {
+            // SAFETY: i + 4 ≤ n ≤ both lengths.
+            unsafe {
+                let x0 = v128_load(pa.add(i) as *const v128);
+                let y0 = v128_load(pb.add(i) as *const v128);
+                let x1 = v128_load(pa.add(i + 2) as *const v128);
+                let y1 = v128_load(pb.add(i + 2) as *const v128);
+                lo = f64x2_add(lo, f64x2_mul(x0, y0));
+                hi = f64x2_add(hi, f64x2_mul(x1, y1));
+            }
+            i += 4;
+        }
+        // (acc0 + acc2) + (acc1 + acc3).
+        let s = f64x2_add(lo, hi);
+        f64x2_extract_lane::<0>(s) + f64x2_extract_lane::<1>(s)
+    }
 }
 
 /// Takes the pivot of column `k` (stored in `col`, rows k‥k+b) and scales the column.
@@ -458,6 +562,38 @@ mod tests {
             assert!((multi[i][0] - expected[i]).abs() < 1e-12);
             assert!((multi[i][1] - ones[i]).abs() < 1e-12);
             assert_eq!(multi[i][2], 0.0);
+        }
+    }
+
+    #[test]
+    fn portable_and_vector_kernels_agree() {
+        // A wide-band SPD matrix (b = 26 as on the default grid), factorised and solved by
+        // the run-time selected kernels and by the portable ones.
+        let (n, b) = (120, 26);
+        let build = |fma: bool| {
+            let mut m = BandCholesky::new(n, b);
+            m.fma = fma && m.fma;
+            for i in 0..n {
+                m.add_diagonal(i, 60.0 + (i as f64 * 0.37).sin());
+                for d in 1..=b.min(n - 1 - i) {
+                    m.add_off_diagonal(i + d, i, -1.0 / (1.0 + d as f64 + (i % 7) as f64));
+                }
+            }
+            m.factor().unwrap();
+            let mut x: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
+            x.resize(m.padded_len(), 0.0);
+            m.solve_in_place(&mut x);
+            let mut multi: Vec<[f64; 4]> = (0..n).map(|i| [1.0, i as f64, 0.5, -2.0]).collect();
+            m.solve_multi_in_place(&mut multi);
+            (x, multi)
+        };
+        let (xa, ma) = build(true);
+        let (xb, mb) = build(false);
+        for i in 0..n {
+            assert!((xa[i] - xb[i]).abs() <= 1e-13 * (1.0 + xb[i].abs()));
+            for r in 0..4 {
+                assert!((ma[i][r] - mb[i][r]).abs() <= 1e-12 * (1.0 + mb[i][r].abs()));
+            }
         }
     }
 

@@ -161,6 +161,17 @@ fn reorder(j: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     out
 }
 
+/// Which halves of a [`FilmJacobian`] a tangent evaluation computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum TangentParts {
+    /// ∂f/∂[x, y, S_x, S_y] only (the Newton matrix).
+    Displacement,
+    /// ∂f/∂[ẋ, ẏ, Ṡ_x, Ṡ_y] only.
+    Velocity,
+    /// Both.
+    Both,
+}
+
 /// The state derivative a tangent solve differentiates along.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Direction {
@@ -309,17 +320,19 @@ impl FilmSolver {
     }
 
     /// The exact tangent at the state of the last successful solve, from the factorisation
-    /// still held (no refactorisation): `None` if the solver's last solve was not of `state`
-    /// at `omega_rad_s` or its factor is no longer that state's.
+    /// still held (no refactorisation), with the requested `parts` (the others zero):
+    /// `None` if the solver's last solve was not of `state` at `omega_rad_s` or its factor
+    /// is no longer that state's.
     pub(crate) fn jacobian_of_last_solve(
         &mut self,
         state: &JournalState,
         omega_rad_s: f64,
+        parts: TangentParts,
     ) -> Result<Option<FilmJacobian>, FilmError> {
         if !self.factor_valid || self.last != Some((*state, omega_rad_s)) {
             return Ok(None);
         }
-        self.tangent_at_base(omega_rad_s).map(Some)
+        self.tangent_at_base(omega_rad_s, parts).map(Some)
     }
 
     /// The exact tangent of the discrete model at `state`: one factorisation and eight
@@ -331,17 +344,21 @@ impl FilmSolver {
         omega_rad_s: f64,
     ) -> Result<(FilmSolution, FilmJacobian), FilmError> {
         let base = self.solve(state, omega_rad_s)?;
-        Ok((base, self.tangent_at_base(omega_rad_s)?))
+        Ok((base, self.tangent_at_base(omega_rad_s, TangentParts::Both)?))
     }
 
     /// The 4 × 4 tangents at the state just solved (valid factor).
-    fn tangent_at_base(&mut self, omega_rad_s: f64) -> Result<FilmJacobian, FilmError> {
+    fn tangent_at_base(
+        &mut self,
+        omega_rad_s: f64,
+        parts: TangentParts,
+    ) -> Result<FilmJacobian, FilmError> {
         let c_r = self.bearing.clearance_m;
         let mut jac = FilmJacobian {
             displacement: [[0.0; 4]; 4],
             velocity: [[0.0; 4]; 4],
         };
-        let dirs = [
+        let all = [
             Direction::Displacement(0),
             Direction::Displacement(1),
             Direction::Displacement(2),
@@ -351,17 +368,25 @@ impl FilmSolver {
             Direction::Velocity(2),
             Direction::Velocity(3),
         ];
-        let cols = self.tangent_columns(omega_rad_s, &dirs);
-        for q in 0..4 {
-            let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
-            for (i, (d, v)) in jac
-                .displacement
-                .iter_mut()
-                .zip(jac.velocity.iter_mut())
-                .enumerate()
-            {
-                d[q] = cols[q][i] * unit;
-                v[q] = cols[4 + q][i];
+        let dirs = match parts {
+            TangentParts::Displacement => &all[..4],
+            TangentParts::Velocity => &all[4..],
+            TangentParts::Both => &all[..],
+        };
+        let cols = self.tangent_columns(omega_rad_s, dirs);
+        for (col, dir) in cols.iter().zip(dirs) {
+            match *dir {
+                Direction::Displacement(q) => {
+                    let unit = if q < 2 { 1.0 / c_r } else { 1.0 };
+                    for (row, v) in jac.displacement.iter_mut().zip(col) {
+                        row[q] = v * unit;
+                    }
+                }
+                Direction::Velocity(q) => {
+                    for (row, v) in jac.velocity.iter_mut().zip(col) {
+                        row[q] = *v;
+                    }
+                }
             }
         }
         let all = jac.displacement.iter().chain(jac.velocity.iter()).flatten();
@@ -374,9 +399,31 @@ impl FilmSolver {
     }
 
     /// d[F_x, F_y, M_φx, M_φy] along up to eight state directions at once, using the
-    /// current factor (call right after a solve of the state to differentiate at).
+    /// current factor (call right after a solve of the state to differentiate at). The
+    /// back-substitution runs over 2, 4 or 8 right-hand sides, whichever fits `dirs`.
     pub(super) fn tangent_columns(&mut self, omega: f64, dirs: &[Direction]) -> [[f64; 4]; 8] {
-        debug_assert!(self.factor_valid && dirs.len() <= 8);
+        macro_rules! with_buffer {
+            ($field:ident) => {{
+                let mut buf = std::mem::take(&mut self.$field);
+                let out = self.tangent_into(omega, dirs, &mut buf);
+                self.$field = buf;
+                out
+            }};
+        }
+        match dirs.len() {
+            0..=2 => with_buffer!(work2),
+            3..=4 => with_buffer!(work4),
+            _ => with_buffer!(work8),
+        }
+    }
+
+    fn tangent_into<const R: usize>(
+        &mut self,
+        omega: f64,
+        dirs: &[Direction],
+        work: &mut [[f64; R]],
+    ) -> [[f64; 4]; 8] {
+        debug_assert!(self.factor_valid && dirs.len() <= R);
         let (nt, nz, m, k) = (self.nt, self.nz, self.m, self.k_tilt);
         let c_r = self.bearing.clearance_m;
         let dt2 = self.d_theta * self.d_theta;
@@ -391,8 +438,8 @@ impl FilmSolver {
             let ip1 = if i + 1 == nt { 0 } else { i + 1 };
             for jj in 0..m {
                 let node = i * m + jj;
-                let row = &mut self.work8[self.index[node]];
-                *row = [0.0; 8];
+                let row = &mut work[self.index[node]];
+                *row = [0.0; R];
                 if self.groove[i] || self.active[node] {
                     continue;
                 }
@@ -429,11 +476,11 @@ impl FilmSolver {
                 }
             }
         }
-        self.band.solve_multi_in_place(&mut self.work8);
+        self.band.solve_multi_in_place(work);
         let mut out = [[0.0; 4]; 8];
         for (r, col) in out.iter_mut().enumerate().take(dirs.len()) {
             for node in 0..nt * m {
-                self.dp[node] = self.work8[self.index[node]][r];
+                self.dp[node] = work[self.index[node]][r];
             }
             *col = integrate_field(self, &self.p, Some(&self.dp));
         }
@@ -521,11 +568,41 @@ mod tests {
         let b = JournalState::from_polar(0.5, 1.1, 2e-5, 0.3);
         let (_, full) = solver.jacobian(&a, omega).unwrap();
         solver.solve(&a, omega).unwrap();
-        let reused = solver.jacobian_of_last_solve(&a, omega).unwrap().unwrap();
+        let both = TangentParts::Both;
+        let reused = solver
+            .jacobian_of_last_solve(&a, omega, both)
+            .unwrap()
+            .unwrap();
         assert_eq!(reused, full);
-        assert!(solver.jacobian_of_last_solve(&b, omega).unwrap().is_none());
-        assert!(solver.jacobian_of_last_solve(&a, -omega).unwrap().is_none());
+        // Either half alone (4 right-hand sides) is the same numbers, the other half zero.
+        let d = solver
+            .jacobian_of_last_solve(&a, omega, TangentParts::Displacement)
+            .unwrap()
+            .unwrap();
+        let v = solver
+            .jacobian_of_last_solve(&a, omega, TangentParts::Velocity)
+            .unwrap()
+            .unwrap();
+        for r in 0..4 {
+            for c in 0..4 {
+                let (x, y) = (full.displacement[r][c], full.velocity[r][c]);
+                assert!((d.displacement[r][c] - x).abs() <= 1e-12 * x.abs());
+                assert!((v.velocity[r][c] - y).abs() <= 1e-12 * y.abs());
+                assert_eq!((d.velocity[r][c], v.displacement[r][c]), (0.0, 0.0));
+            }
+        }
+        assert!(solver
+            .jacobian_of_last_solve(&b, omega, both)
+            .unwrap()
+            .is_none());
+        assert!(solver
+            .jacobian_of_last_solve(&a, -omega, both)
+            .unwrap()
+            .is_none());
         solver.coefficients(&a, omega).unwrap(); // leaves a stale factor behind
-        assert!(solver.jacobian_of_last_solve(&a, omega).unwrap().is_none());
+        assert!(solver
+            .jacobian_of_last_solve(&a, omega, both)
+            .unwrap()
+            .is_none());
     }
 }

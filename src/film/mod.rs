@@ -25,7 +25,9 @@ pub mod reference;
 pub mod reynolds;
 pub mod single;
 
+pub use banded::use_portable_kernels;
 pub use bearing::{Bearing, Cavitation, Grid, Groove};
+pub(crate) use coefficients::TangentParts;
 pub use coefficients::{CoefficientMethod, CoefficientOptions, DynamicCoefficients, FilmJacobian};
 pub use error::FilmError;
 pub use forces::FilmSolution;

@@ -86,7 +86,9 @@ pub struct FilmSolver {
     pub(super) p: Vec<f64>,
     /// Tangent solution work vector (interior node order).
     pub(super) dp: Vec<f64>,
-    /// Eight right-hand sides / solutions of a multi-direction tangent solve.
+    /// Two, four and eight right-hand sides / solutions of a multi-direction tangent solve.
+    pub(super) work2: Vec<[f64; 2]>,
+    pub(super) work4: Vec<[f64; 4]>,
     pub(super) work8: Vec<[f64; 8]>,
     /// Cavitated nodes of the Reynolds model (held at P = 0).
     pub(super) active: Vec<bool>,
@@ -197,6 +199,8 @@ impl FilmSolver {
             work: vec![0.0; padded],
             p: vec![0.0; n],
             dp: vec![0.0; n],
+            work2: vec![[0.0; 2]; n],
+            work4: vec![[0.0; 4]; n],
             work8: vec![[0.0; 8]; n],
             active: vec![false; n],
             active_next: vec![false; n],
@@ -304,6 +308,15 @@ impl FilmSolver {
 
     /// Assembles and factorises the matrix for the current film field and cavitated set.
     pub(super) fn factor(&mut self) -> Result<(), FilmError> {
+        self.assemble();
+        self.band.factor()?;
+        self.factor_active.copy_from_slice(&self.active);
+        self.factor_valid = true;
+        Ok(())
+    }
+
+    /// Assembles the matrix of the current film field and cavitated set into `band`.
+    fn assemble(&mut self) {
         let (nt, m) = (self.nt, self.m);
         self.band.clear();
         for i in 0..nt {
@@ -326,10 +339,6 @@ impl FilmSolver {
                 }
             }
         }
-        self.band.factor()?;
-        self.factor_active.copy_from_slice(&self.active);
-        self.factor_valid = true;
-        Ok(())
     }
 
     /// Unconstrained right-hand side b of node (i, jj): −Δθ² (Ω ∂H/∂θ + 2 ∂H/∂t).
