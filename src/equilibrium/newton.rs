@@ -102,9 +102,11 @@ pub struct NewtonOptions {
     pub film_moments: bool,
     /// Keep the factorised Newton matrix for the next step while the residual falls at
     /// least half as fast as the relaxed linear model predicts (‖r‖ ≤ (1 − ω/2) ‖r₀‖, no
-    /// backtracking); otherwise (and with `false`, every step) the film tangents are
-    /// recomputed. Saves the tangent solves of most iterations of a warm start; stopping
-    /// rules and hence the converged state are unchanged.
+    /// backtracking) and r_rel is still above 100 × `tol_rel`; otherwise (and with `false`,
+    /// every step) the film tangents are recomputed, so the last steps are exact Newton
+    /// steps. Saves the tangent solves of the early iterations; stopping rules unchanged.
+    /// [`crate::equilibrium::CoupledSystem::solve`] applies it to warm starts only (from a
+    /// cold start the early steps move far, and a kept matrix would cost an iteration).
     #[serde(default = "yes")]
     pub reuse_jacobian: bool,
 }
@@ -367,8 +369,11 @@ pub fn solve<F: JournalFilms>(
             closure,
         });
         let decreased = rt.norm() < r_abs;
-        // Keep the matrix while the step did what the relaxed linear model promised.
-        if opts.reuse_jacobian && w == omega && rt.norm() <= (1.0 - 0.5 * w) * r_abs {
+        // Keep the matrix while the step did what the relaxed linear model promised, and
+        // only far from convergence: the last steps are exact Newton steps, so the final
+        // residual is as small as without reuse (quadratic convergence).
+        let far = rt.norm() / norm_ref >= 100.0 * opts.tol_rel;
+        if opts.reuse_jacobian && far && w == omega && rt.norm() <= (1.0 - 0.5 * w) * r_abs {
             newton_lu = Some(lu);
         }
         omega = if decreased {

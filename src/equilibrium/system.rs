@@ -143,6 +143,9 @@ impl CoupledSystem {
         opts: &NewtonOptions,
     ) -> Result<NewtonOutcome, EquilibriumError> {
         let shaft = self.shaft(gravity, load_n);
+        let mut opts = *opts;
+        // A kept Newton matrix pays off near a previous state only (NewtonOptions docs).
+        opts.reuse_jacobian &= warm.is_some();
         let u0 = match warm {
             Some(u) if u.len() == 4 * self.journals() => u.clone(),
             Some(_) => {
@@ -152,7 +155,7 @@ impl CoupledSystem {
             }
             None => self.cold_start(&shaft, films)?,
         };
-        newton::solve(&shaft, films, u0, opts)
+        newton::solve(&shaft, films, u0, &opts)
     }
 
     /// Full DOF vector q (the deflected shaft) of a solution.
