@@ -25,8 +25,10 @@ pub mod reference;
 pub mod reynolds;
 pub mod single;
 
+pub use banded::use_portable_kernels;
 pub use bearing::{Bearing, Cavitation, Grid, Groove};
-pub use coefficients::{CoefficientOptions, DynamicCoefficients, FilmJacobian};
+pub(crate) use coefficients::TangentParts;
+pub use coefficients::{CoefficientMethod, CoefficientOptions, DynamicCoefficients, FilmJacobian};
 pub use error::FilmError;
 pub use forces::FilmSolution;
 pub use geometry::{film_thickness, FilmMinimum, JournalState};
