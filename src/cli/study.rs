@@ -75,7 +75,13 @@ pub fn run(args: &StudyArgs) -> i32 {
     let db = match &db_path {
         Some(p) => match load_db(p, &rig) {
             Ok(db) => Some((db, format!("`{}`", p.display()))),
-            Err(e) => return fail(e),
+            // An explicit --db must fit; the default file is skipped (and a database built)
+            // when it does not.
+            Err(e) if args.db.is_some() => return fail(e),
+            Err(e) => {
+                eprintln!("warning: {e}; building the database instead");
+                None
+            }
         },
         None => None,
     };

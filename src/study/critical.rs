@@ -38,6 +38,9 @@ pub struct FirstCritical {
     pub evaluations: usize,
 }
 
+/// One oscillatory mode at a speed: (damped frequency Hz, whirl, ζ).
+type ModeAt = (f64, Whirl, f64);
+
 /// The oscillatory modes at one speed, sorted by damped frequency: (Hz, whirl, ζ).
 fn modes_at(
     rig: &Rig,
@@ -74,17 +77,23 @@ fn modes_at(
     Ok(m)
 }
 
-/// Number of oscillatory modes below the 1X line.
-fn below_1x(modes: &[(f64, Whirl, f64)], speed_rpm: f64) -> usize {
-    modes.iter().filter(|m| m.0 < speed_rpm / 60.0).count()
+/// The frequency at `speed_rpm` of the mode nearest to `guess_hz` (branch continuation by
+/// frequency inside a small speed interval), with its whirl and damping ratio.
+fn nearest(modes: &[(f64, Whirl, f64)], guess_hz: f64) -> Option<(f64, Whirl, f64)> {
+    modes
+        .iter()
+        .copied()
+        .min_by(|a, b| (a.0 - guess_hz).abs().total_cmp(&(b.0 - guess_hz).abs()))
 }
 
-/// Searches `[lo_rpm, hi_rpm]` on `n_grid` speeds for the first speed interval over which
-/// the number N(Ω) of oscillatory modes below 1X grows — a mode crossing 1X from above,
-/// i.e. a synchronous critical speed. Sub-synchronous modes that stay below 1X throughout
-/// (the half-frequency oil-whirl modes of the films, at ≈ Ω/2) only offset N. The crossing
-/// mode is the (N(a)+1)-th lowest; its f(Ω) − Ω/60 is refined by the Illinois (modified
-/// regula falsi) method to `rel_tol` in speed. `None` when no mode crosses 1X in the range.
+/// Searches `[lo_rpm, hi_rpm]` on `n_grid` speeds for the first interval in which a mode
+/// crosses the 1X line from above: a mode with f > Ω/60 at the interval's start whose
+/// continuation (the mode nearest in frequency) has f ≤ Ω/60 at its end — a synchronous
+/// critical speed. Modes that stay below 1X (e.g. the films' half-frequency whirl modes)
+/// and modes that appear or vanish (over-damped ↔ oscillatory) are not crossings. The
+/// crossing is refined by the Illinois (modified regula falsi) method on f(Ω) − Ω/60, the
+/// branch followed by frequency (nearest to the linear interpolation across the bracket), to
+/// `rel_tol` in speed. `None` when no mode crosses 1X in the range.
 pub fn first_synchronous_critical(
     rig: &Rig,
     load_n: f64,
@@ -100,42 +109,61 @@ pub fn first_synchronous_critical(
     }
     let mut warm = None;
     let mut evaluations = 0;
-    let mut prev: Option<(f64, usize)> = None;
-    let mut bracket = None;
-    for i in 0..n_grid {
+    let mut prev: Option<(f64, Vec<ModeAt>)> = None;
+    let mut found = None;
+    'grid: for i in 0..n_grid {
         let s = lo_rpm + (hi_rpm - lo_rpm) * i as f64 / (n_grid - 1) as f64;
         let modes = modes_at(rig, load_n, s, &mut warm, opts)?;
         evaluations += 1;
-        let n = below_1x(&modes, s);
-        if let Some((sp, np)) = prev {
-            if n > np {
-                bracket = Some((sp, s, np));
-                break;
+        if let Some((sp, mp)) = &prev {
+            for m in mp {
+                if m.0 <= sp / 60.0 {
+                    continue;
+                }
+                let Some(next) = nearest(&modes, m.0) else {
+                    continue;
+                };
+                if next.0 <= s / 60.0 {
+                    // Refine this crossing; if it is not a clean sign change, go on.
+                    if let Some(c) = refine(rig, load_n, (*sp, m.0), (s, next.0), rel_tol, opts, &mut warm, &mut evaluations)? {
+                        found = Some(c);
+                        break 'grid;
+                    }
+                }
             }
         }
-        prev = Some((s, n));
+        prev = Some((s, modes));
     }
-    let Some((mut a, mut b, k)) = bracket else {
-        return Ok(None);
-    };
-    let g = |s: f64,
-             warm: &mut Option<EquilibriumState>|
-     -> Result<(f64, Whirl, f64, f64), StudyError> {
+    Ok(found.map(|mut c: FirstCritical| {
+        c.evaluations = evaluations;
+        c
+    }))
+}
+
+/// Illinois refinement of a bracketed crossing (speeds rpm and the branch's frequencies Hz at
+/// both ends); `None` if the followed branch does not change sign of f − Ω/60.
+#[allow(clippy::too_many_arguments)]
+fn refine(
+    rig: &Rig,
+    load_n: f64,
+    (mut a, fa0): (f64, f64),
+    (mut b, fb0): (f64, f64),
+    rel_tol: f64,
+    opts: &PointOptions,
+    warm: &mut Option<EquilibriumState>,
+    evaluations: &mut usize,
+) -> Result<Option<FirstCritical>, StudyError> {
+    let (a0, b0) = (a, b);
+    let guess = |s: f64| fa0 + (fb0 - fa0) * (s - a0) / (b0 - a0);
+    let mut g = |s: f64, warm: &mut Option<EquilibriumState>| -> Result<Option<(f64, Whirl, f64, f64)>, StudyError> {
         let modes = modes_at(rig, load_n, s, warm, opts)?;
-        let m = modes
-            .get(k)
-            .ok_or_else(|| StudyError::Dynamics(format!("mode {k} missing at {s} rpm")))?;
-        Ok((m.0 - s / 60.0, m.1, m.2, m.0))
+        *evaluations += 1;
+        Ok(nearest(&modes, guess(s)).map(|m| (m.0 - s / 60.0, m.1, m.2, m.0)))
     };
-    let (mut ga, ..) = g(a, &mut warm)?;
-    let (mut gb, ..) = g(b, &mut warm)?;
-    evaluations += 2;
+    let (mut ga, mut gb) = (fa0 - a / 60.0, fb0 - b / 60.0);
     if !(ga > 0.0 && gb <= 0.0) {
-        return Err(StudyError::Dynamics(format!(
-            "critical-speed bracket {a}–{b} rpm: f − Ω/60 = {ga}, {gb}"
-        )));
+        return Ok(None);
     }
-    // Illinois iteration; equilibria warm-started from the previous trial speed.
     let mut side = 0i32;
     let mut best = (b, gb);
     for _ in 0..100 {
@@ -143,13 +171,10 @@ pub fn first_synchronous_critical(
             break;
         }
         let s = (a * gb - b * ga) / (gb - ga);
-        let s = if s > a.min(b) && s < a.max(b) {
-            s
-        } else {
-            0.5 * (a + b)
+        let s = if s > a.min(b) && s < a.max(b) { s } else { 0.5 * (a + b) };
+        let Some((gs, ..)) = g(s, warm)? else {
+            return Ok(None);
         };
-        let (gs, ..) = g(s, &mut warm)?;
-        evaluations += 1;
         if gs.abs() < best.1.abs() {
             best = (s, gs);
         }
@@ -178,16 +203,19 @@ pub fn first_synchronous_critical(
         }
     }
     let s = if a == b { a } else { best.0 };
-    let (gs, whirl, zeta, f) = g(s, &mut warm)?;
-    evaluations += 1;
+    let Some((gs, whirl, zeta, f)) = g(s, warm)? else {
+        return Ok(None);
+    };
+    let modes = modes_at(rig, load_n, s, warm, opts)?;
+    *evaluations += 1;
     Ok(Some(FirstCritical {
         load_n,
         speed_rpm: s,
         freq_hz: f,
         whirl,
         damping_ratio: zeta,
-        sub_synchronous_below: k,
+        sub_synchronous_below: modes.iter().filter(|m| m.0 < 0.999 * s / 60.0).count(),
         residual_rel: gs.abs() / (s / 60.0),
-        evaluations,
+        evaluations: 0,
     }))
 }

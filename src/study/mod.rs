@@ -108,7 +108,7 @@ impl StudyOptions {
             fig9_max_load_n: 400.0,
             fig9_tol: 1e-4,
             critical_range_rpm: (1000.0, 16000.0),
-            critical_grid: 31,
+            critical_grid: 61,
             database_grid: (linspace(0.0, 30.0, 31), linspace(1000.0, 8000.0, 71)),
             bootstrap_samples: 1000,
             validation_film: true,
@@ -125,7 +125,7 @@ impl StudyOptions {
             fig8_speeds_rpm: vec![1000.0, 3000.0, 8000.0],
             fig9_step_n: 20.0,
             fig9_tol: 1e-3,
-            critical_grid: 8,
+            critical_grid: 31,
             database_grid: (linspace(0.0, 30.0, 7), linspace(1000.0, 8000.0, 4)),
             bootstrap_samples: 200,
             validation_film: false,
@@ -176,6 +176,8 @@ pub struct MrRanges {
 pub struct Study {
     /// Whether this is the quick variant.
     pub quick: bool,
+    /// The rig's name and description (from its model file).
+    pub rig: (String, String),
     /// Journal names.
     pub journals: Vec<String>,
     /// λ of M_r.
@@ -380,7 +382,7 @@ pub fn run(
 
     let f_ext = fig9
         .iter()
-        .filter(|c| c.reached && c.speed_rpm == opts.coefficient_speed_rpm)
+        .filter(|c| c.speed_rpm == opts.coefficient_speed_rpm)
         .map(|c| c.load_n)
         .fold(f64::NAN, f64::max);
     let last_load = opts.loads_n.last().copied().unwrap_or(0.0);
@@ -451,6 +453,7 @@ pub fn run(
 
     Ok(Study {
         quick: opts.quick,
+        rig: (rig.model.name.clone(), rig.model.description.clone()),
         journals: names,
         lambda: p.lambda,
         bearings: rig.system.bearings.clone(),

@@ -65,9 +65,26 @@ fn sci(x: f64) -> String {
     }
 }
 
-/// A grid of line charts (`cols` per row, each `width × height` px) in one SVG: every panel
-/// is rendered on its own (the plot layer positions text in absolute device pixels, so the
-/// panels are not drawn into split sub-areas) and nested as an `<svg x y>` element.
+/// Nests already rendered SVG documents (each `width × height` px), `cols` per row, into one
+/// SVG as `<svg x y>` elements. (The plot layer positions text in absolute device pixels, so
+/// charts are not drawn into split sub-areas of one drawing area.)
+fn compose(width: u32, height: u32, cols: usize, svgs: &[String]) -> String {
+    let cols = cols.max(1);
+    let rows = svgs.len().div_ceil(cols);
+    let (tw, th) = (width * cols as u32, height * rows as u32);
+    let mut out = format!(
+        "<svg width=\"{tw}\" height=\"{th}\" viewBox=\"0 0 {tw} {th}\" xmlns=\"http://www.w3.org/2000/svg\">\n"
+    );
+    for (k, svg) in svgs.iter().enumerate() {
+        let (x, y) = ((k % cols) as u32 * width, (k / cols) as u32 * height);
+        out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"{x}\" y=\"{y}\" "), 1));
+        out.push('\n');
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+/// A grid of line charts (`cols` per row, each `width × height` px) in one SVG.
 fn panels_svg(
     width: u32,
     height: u32,
@@ -75,25 +92,17 @@ fn panels_svg(
     charts: &[LineChartData],
 ) -> Result<String, StudyError> {
     let style = Style::default();
-    let cols = cols.max(1);
-    let rows = charts.len().div_ceil(cols);
-    let (tw, th) = (width * cols as u32, height * rows as u32);
-    let mut out = format!(
-        "<svg width=\"{tw}\" height=\"{th}\" viewBox=\"0 0 {tw} {th}\" xmlns=\"http://www.w3.org/2000/svg\">\n"
-    );
-    for (k, chart) in charts.iter().enumerate() {
+    let mut svgs = Vec::with_capacity(charts.len());
+    for chart in charts {
         let (svg, _) = render_svg_oversampled(width, height, OVERSAMPLE, &style, |area, st| {
             match draw_line_chart(area, chart, st) {
                 Ok(_) | Err(crate::plot::PlotError::NoData(_)) => Ok(()),
                 Err(e) => Err(e),
             }
         })?;
-        let (x, y) = ((k % cols) as u32 * width, (k / cols) as u32 * height);
-        out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"{x}\" y=\"{y}\" "), 1));
-        out.push('\n');
+        svgs.push(svg);
     }
-    out.push_str("</svg>\n");
-    Ok(out)
+    Ok(compose(width, height, cols, &svgs))
 }
 
 fn line(title: &str, x: &str, y: &str, series: Vec<Series>, log_y: bool) -> LineChartData {
@@ -518,9 +527,8 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
     let _ = writeln!(
         md,
         "Each state is found by root finding in the end load (continuation from F = 0, then \
-         regula falsi on M_r(J4) − target) at {:.0} rpm. On this rig J4 needs loads beyond the \
-         database's 0–30 N to reach the larger targets (the paper does not state the load or \
-         speed of its Fig. 9 states).\n",
+         regula falsi on M_r(J4) − target) at {:.0} rpm. (The paper does not state the load or speed \
+         of its Fig. 9 states.)\n",
         s.fig9.first().map_or(f64::NAN, |c| c.speed_rpm)
     );
     let _ = writeln!(
@@ -632,17 +640,20 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
     }
     let _ = writeln!(md);
     if let Some(col) = &s.j4_extended {
-        let _ =
-            writeln!(
+        let _ = writeln!(
             md,
-            "Over 0–30 N J4's M_r stays small on this rig, so J4 is also shown over F = 0–{:.0} N \
-             (the largest Fig. 9 load), where its M_r spans the paper's range; {}. Along it J4's \
+            "J4 is also shown over F = 0–{:.0} N (the largest Fig. 9 load), so that its M_r \
+             spans the range of the paper's Figs. 10–11; {}. Along it J4's \
              K_xy changes sign at M_r = {} (paper: near M_r = {}).\n",
             col.loads_n.last().copied().unwrap_or(f64::NAN),
             if col.converged() == col.loads_n.len() {
                 "every state converged".to_string()
             } else {
-                format!("{} of {} states converged", col.converged(), col.loads_n.len())
+                format!(
+                    "{} of {} states converged",
+                    col.converged(),
+                    col.loads_n.len()
+                )
             },
             if s.kxy_sign_changes_j4_extended.is_empty() {
                 "— (no sign change)".to_string()
@@ -694,10 +705,9 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
                  of eq. 15 — with the journals' full K_oil, C_oil from the coupled equilibrium \
                  at each trial speed — crosses the 1X line from above (Illinois root finding, \
                  {} evaluations): **{:.1} rpm** ({:.2} Hz, {:?} whirl, ζ = {:.3}; \
-                 |f − Ω/60|/(Ω/60) = {:.1e}). Below it, {} lightly damped modes run at about \
-                 half the spin frequency (the films' oil-whirl modes) and never cross 1X. The \
-                 paper's is {} rpm; ours lies {} the database's speed range, so this column \
-                 is solved with live equilibria.\n",
+                 |f − Ω/60|/(Ω/60) = {:.1e}; {} oscillatory modes run below 1X there without \
+                 crossing it). The paper's is {} rpm; ours lies {} the database's speed range; \
+                 the column is solved with live equilibria.\n",
                 c.load_n,
                 c.evaluations,
                 c.speed_rpm,
@@ -896,7 +906,14 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
         "| max inter-branch cMAC | {} | {pending} |",
         paper::MAX_INTER_BRANCH_CMAC
     );
-    let _ = writeln!(md, "| H2 participation (stiffness, displacement), low deformation | {} %, {} % (×{}, ×{} FW) | {pending} |", paper::H2_PARTICIPATION_PCT.0, paper::H2_PARTICIPATION_PCT.1, paper::H2_OVER_FW_PARTICIPATION.0, paper::H2_OVER_FW_PARTICIPATION.1);
+    let _ = writeln!(
+        md,
+        "| H2 participation (stiffness, displacement), low deformation | {} %, {} % (×{}, ×{} FW) | {pending} |",
+        paper::H2_PARTICIPATION_PCT.0,
+        paper::H2_PARTICIPATION_PCT.1,
+        paper::H2_OVER_FW_PARTICIPATION.0,
+        paper::H2_OVER_FW_PARTICIPATION.1
+    );
     let d = &s.database;
     let _ = writeln!(
         md,
@@ -949,24 +966,100 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
     let _ = writeln!(
         md,
         "* **The rig is not the paper's.** The paper publishes neither shaft nor disk nor \
-         bearing dimensions. rotorlab's default rig (docs/rig.md: Ø18 mm steel shaft, three \
-         disks 1.2/0.6/1.2 kg, four L/D = 1 journals with C = 45 µm, μ = 10 mPa·s, an overhang \
-         carrying the end load) was chosen so that M_r(J4) rises by several hundred per cent \
-         over 0–25 N as in Fig. 8. Its journals stay in the thick-film regime over the load \
-         range (J4 reaches ε = {eps4:.3} at {f_last} N and {:.0} rpm), so J4's stiffness trace \
-         grows a few times, not ×47: the paper's rig evidently runs J4 into a thin film. The \
-         direction and the support ordering of the redistribution (J4 strengthens, J3 weakens \
-         most, J1 weakens slightly, J2 changes little) are reproduced; magnitudes are not. \
-         The damping trace changes much less than the paper's (+294 % at J4) for the same \
-         reason: at small ε the damping of a plain bearing barely depends on ε.\n",
-        s.coefficients.speed_rpm
+         bearing dimensions. rotorlab's default rig is \"{}\" ({}; docs/rig.md says how it was \
+         chosen). On it J4 reaches ε = {eps4:.3} at {f_last} N and {:.0} rpm, and the \
+         redistribution at that speed is: {}. {}\n",
+        s.rig.0,
+        s.rig.1.trim_end_matches('.'),
+        s.coefficients.speed_rpm,
+        (0..nb)
+            .map(|b| format!(
+                "{} T_r(K) {}, T_r(C) {}",
+                s.journals[b],
+                fmt_pct(s.trace_changes.tr_k_pct[b]),
+                fmt_pct(s.trace_changes.tr_c_pct[b])
+            ))
+            .collect::<Vec<_>>()
+            .join("; "),
+        {
+            let t = &s.trace_changes;
+            let v = |n: &str| jn(n).and_then(|b| t.tr_k_pct[b]);
+            match (v("J1"), v("J2"), v("J3"), v("J4")) {
+                (Some(k1), Some(k2), Some(k3), Some(k4))
+                    if k4 > 0.0
+                        && k3 < 0.0
+                        && k1 < 0.0
+                        && k4.abs() > k3.abs()
+                        && k3.abs() > k2.abs().max(k1.abs()) =>
+                {
+                    "The direction and the support ordering of the paper (J4 strengthens \
+                     most, J3 weakens markedly, J1 and J2 change little) are reproduced; the \
+                     magnitudes belong to the rig."
+                        .to_string()
+                }
+                _ => "The support ordering differs from the paper's (see the table).".to_string(),
+            }
+        }
     );
+    if let Some(j1) = jn("J1") {
+        let rising: Vec<String> = s
+            .fig8
+            .iter()
+            .filter(|c| c.change_pct(j1, |r| r.m_r).is_some_and(|p| p > 0.0))
+            .map(|c| format!("{:.0}", c.speed_rpm))
+            .collect();
+        if !rising.is_empty() {
+            let _ = writeln!(
+                md,
+                "* **J1 at low speed.** The paper has M_r of J1 decreasing with load; here it \
+                 rises at {} rpm (Fig. 8 table) and falls at the other speeds shown.\n",
+                rising.join(", ")
+            );
+        }
+    }
     let _ = writeln!(
         md,
-        "* **Fig. 9's states** need loads beyond the database range on this rig (table above), \
-         because the default rig's J4 is lightly loaded. The qualitative picture (axial \
-         asymmetry, h_min at an edge, a localised and much higher peak, K_xy of J4 changing \
-         sign at high M_r as the paper reports near M_r = 0.96) does not depend on that.\n"
+        "* **Fig. 9's states.** {} The qualitative picture (axial asymmetry, h_min at an \
+         edge, a localised and much higher peak, K_xy of J4 changing sign at high M_r as the \
+         paper reports near M_r = 0.96) is the paper's.\n",
+        {
+            let last = s.coefficients.loads_n.last().copied().unwrap_or(f64::NAN);
+            let beyond: Vec<String> = s
+                .fig9
+                .iter()
+                .filter(|c| c.reached && c.load_n > last)
+                .map(|c| format!("M_r = {} at F = {:.1} N", c.target_m_r, c.load_n))
+                .collect();
+            let missed: Vec<String> = s
+                .fig9
+                .iter()
+                .filter(|c| !c.reached)
+                .map(|c| {
+                    format!(
+                        "M_r = {} (the largest converged load, {:.1} N, gives M_r = {:.3} with \
+                         h_min = {:.2} µm; beyond it the tilted film touches at an edge)",
+                        c.target_m_r,
+                        c.load_n,
+                        c.bearing.m_r,
+                        c.bearing.film_min_m * 1e6
+                    )
+                })
+                .collect();
+            let mut t = String::new();
+            if !beyond.is_empty() {
+                t.push_str(&format!(
+                    "Loads beyond the database's range are needed for {}. ",
+                    beyond.join(", ")
+                ));
+            }
+            if !missed.is_empty() {
+                t.push_str(&format!("Not reached: {}. ", missed.join("; ")));
+            }
+            if t.is_empty() {
+                t.push_str("All targets were reached within the load range. ");
+            }
+            t
+        }
     );
     if let (Some(c), Some(col)) = (&s.critical, &s.fig12) {
         let omega = c.freq_hz * std::f64::consts::TAU;
@@ -982,32 +1075,34 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
             })
             .collect();
         let outside = c.speed_rpm > s.database.ranges.1 .1;
-        let _ = writeln!(
-            md,
-            "* **{}** At the shaft's bending frequencies the films are strongly damped \
-             (T_r(C) ω / T_r(K) at {:.1} Hz, F = {} N: {}), so the journals act almost as \
-             pinned supports: the lowest bending pair sits at {:.1} Hz ({:.0} rpm), nearly \
-             independent of speed, and the rigid-body motions on the films become the films' \
-             half-frequency whirl modes ({} of them below 1X), which run at ≈ Ω/2 and never \
-             cross 1X. The paper's rig has its FW/BW pair at ≈ 48 Hz (2884 rpm). Fig. 12 is \
-             evaluated at our first crossing{}.\n",
-            if outside {
-                "No synchronous critical speed lies in the database's speed range on this rig."
-            } else {
-                "The first synchronous critical speed differs from the paper's."
-            },
-            c.freq_hz,
-            col.loads_n[0],
-            ratios.join(", "),
-            c.freq_hz,
-            c.speed_rpm,
-            c.sub_synchronous_below,
-            if outside {
-                ", above the database's speed range, with live equilibria"
-            } else {
-                ""
-            }
-        );
+        if outside {
+            let _ = writeln!(
+                md,
+                "* **No synchronous critical speed lies in the database's speed range on this \
+                 rig.** At the shaft's bending frequencies the films are strongly damped \
+                 (T_r(C) ω / T_r(K) at {:.1} Hz, F = {} N: {}), so the journals act almost as \
+                 pinned supports; the first crossing is at {:.1} Hz ({:.0} rpm). The paper's \
+                 FW/BW pair is at ≈ 48 Hz (2884 rpm). Fig. 12 is evaluated at our first \
+                 crossing, above the database's speed range, with live equilibria.\n",
+                c.freq_hz,
+                col.loads_n[0],
+                ratios.join(", "),
+                c.freq_hz,
+                c.speed_rpm,
+            );
+        } else {
+            let _ = writeln!(
+                md,
+                "* **The first synchronous critical speed** is {:.1} rpm ({:?} whirl) against \
+                 the paper's {} rpm (FW); Fig. 12 is evaluated there. Film damping relative to \
+                 stiffness there, T_r(C) ω / T_r(K) at F = {} N: {}.\n",
+                c.speed_rpm,
+                c.whirl,
+                paper::FIG12_SPEED_RPM,
+                col.loads_n[0],
+                ratios.join(", ")
+            );
+        }
     }
     let d = &s.database;
     let _ = writeln!(
@@ -1015,9 +1110,8 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
         "* **λ_RMS and the converged fraction** are statistics of a database and depend on its \
          rig and grid: the paper's 301 × 701 grid over a rig whose J4 reaches thin films had \
          {:.2} % failures; here {} of {} states of {}–{} N × {}–{} rpm converge. λ_RMS = \
-         √(Σε²/Σq_r²) is larger than the paper's because on this rig the journals tilt little \
-         relative to their eccentricity (largest inclination {:.4}° against the paper's \
-         {}°).\n",
+         √(Σε²/Σq_r²) balances eccentricity against the inclination term; the largest \
+         inclination over the database is {:.4}° (paper {}°).\n",
         100.0 - 100.0 * paper::CONVERGED.0 as f64 / paper::CONVERGED.1 as f64,
         d.converged,
         d.states,
