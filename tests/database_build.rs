@@ -6,7 +6,10 @@ use rotorlab::database::build::{
     build_database, model_fingerprint, solve_column, state_record, BuildOptions,
 };
 use rotorlab::database::{merge, Database, DbError, Shard, StateRecord};
-use rotorlab::equilibrium::{EquilibriumState, NewtonOptions, PointOptions, Relaxation, Rig};
+use rotorlab::equilibrium::{
+    EquilibriumState, HydrodynamicFilms, NewtonOptions, PointOptions, Relaxation, Rig,
+};
+use rotorlab::film::CoefficientMethod;
 use std::sync::OnceLock;
 
 fn rig() -> &'static Rig {
@@ -37,6 +40,14 @@ fn tiny() -> &'static Database {
         );
         db
     })
+}
+
+/// A film set as the builder uses it: eq. 16's centred differences for K and C (the
+/// builder's default; `Rig::solve` alone defaults to the exact tangent).
+fn films(speed_rpm: f64) -> HydrodynamicFilms {
+    let mut f = rig().films(speed_rpm).unwrap();
+    f.coefficient_method = CoefficientMethod::CentredDifferences;
+    f
 }
 
 fn popts() -> PointOptions {
@@ -86,7 +97,7 @@ fn tiny_grid_reproduces_the_continuation_bit_for_bit() {
     let db = tiny();
     assert_eq!(db.converged_states(), LOADS.len() * SPEEDS.len());
     for (j, &speed) in SPEEDS.iter().enumerate() {
-        let mut films = rig().films(speed).unwrap();
+        let mut films = films(speed);
         let mut prev: Option<EquilibriumState> = None;
         for (i, &load) in LOADS.iter().enumerate() {
             let p = if prev.is_some() {
@@ -119,7 +130,7 @@ fn tiny_grid_matches_cold_direct_solves_at_its_nodes() {
     let db = tiny();
     let mut worst = 0.0f64;
     for (j, &speed) in SPEEDS.iter().enumerate() {
-        let mut films = rig().films(speed).unwrap();
+        let mut films = films(speed);
         for (i, &load) in LOADS.iter().enumerate() {
             let cold = rig()
                 .solve(&mut films, load, speed, None, &popts())
@@ -188,7 +199,7 @@ fn failed_points_become_unconverged_records() {
     assert!(col[2].bearings.iter().all(|b| !b.converged));
     assert!(col[2].bearings[0].eps.is_nan());
     // The direct solve fails too, cold and warm.
-    let mut films = rig().films(1000.0).unwrap();
+    let mut films = films(1000.0);
     assert!(rig()
         .solve(&mut films, 400.0, 1000.0, None, &popts())
         .is_err());
@@ -241,7 +252,7 @@ fn failed_points_are_recovered_from_the_converged_neighbour_above() {
         newton: opts.newton,
         ..PointOptions::default()
     };
-    let mut films = rig().films(1000.0).unwrap();
+    let mut films = films(1000.0);
     assert!(rig().solve(&mut films, -24.0, 1000.0, None, &p).is_err());
     let above = rig().solve(&mut films, -22.0, 1000.0, None, &p).unwrap();
     let mut p_warm = p.clone();

@@ -22,7 +22,7 @@ use crate::equilibrium::{
     EquilibriumError, EquilibriumState, HydrodynamicFilms, NewtonOptions, PointOptions, Relaxation,
     Rig,
 };
-use crate::film::Grid;
+use crate::film::{CoefficientMethod, Grid};
 use crate::rotor::RotorModel;
 
 /// Options of a database build.
@@ -42,6 +42,10 @@ pub struct BuildOptions {
     /// retried from the same start with `newton.relaxation` before anything else. `None`:
     /// `newton.relaxation` for warm solves too.
     pub warm_relaxation: Option<Relaxation>,
+    /// How the stored K and C are obtained. Default: the paper's centred differences of
+    /// eq. 16 (the database is built offline, so the exact-tangent shortcut that the live
+    /// solve uses — within 3e-4 of eq. 16, docs/validation.md — is not needed here).
+    pub coefficient_method: CoefficientMethod,
 }
 
 impl Default for BuildOptions {
@@ -53,6 +57,7 @@ impl Default for BuildOptions {
             lambda: super::DEFAULT_LAMBDA,
             newton: NewtonOptions::default(),
             warm_relaxation: Some(Relaxation::fixed(1.0)),
+            coefficient_method: CoefficientMethod::CentredDifferences,
         }
     }
 }
@@ -229,6 +234,7 @@ pub fn solve_column_with_progress(
             return vec![StateRecord::unconverged(n_bearings); loads.len()];
         }
     };
+    films.coefficient_method = opts.coefficient_method;
     let popts = opts.point_options(None);
     let popts_warm = opts.point_options(opts.warm_relaxation);
     // Solve order: increasing load (stable for equal loads).
