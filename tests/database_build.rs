@@ -124,7 +124,7 @@ fn tiny_grid_matches_cold_direct_solves_at_its_nodes() {
     // two solves of the same state (one warm, one cold) may stop at different iterates below
     // that bound: their fields differ by up to the stopping residual amplified by the
     // conditioning of the coupled system. On the default rig the largest difference seen is
-    // 1.2e-5 of a field's scale (on Rig A, where the last Newton step over-shot the bound by
+    // 6e-6 of a field's scale (on Rig A, where the last Newton step over-shot the bound by
     // far, 1.2e-11). 1e-4 of each field's scale (and 1e-4·π on the angles) is an order below
     // the > 1e-3 by which neighbouring cells differ, so a mixed-up cell still fails.
     let db = tiny();
