@@ -211,7 +211,7 @@ fn quick_columns_match_the_shipped_database() {
     println!("largest relative difference to the shipped database: {worst:.2e}");
     // Both converge only to eq. 14's r_rel ≤ 1e-5, relative to the total external load
     // (≈ 40 N): at a journal carrying ≈ 2 N that allows ≈ 2e-4 relative in its reaction, ε
-    // and coefficients (measured 3.3e-4 against the file built before the perf changes of
-    // the equilibrium solver); 2e-3 leaves a factor 6, far below a different rig's O(1).
+    // and coefficients (measured 2.0e-6 against the current file, 3.3e-4 against one built
+    // with an earlier solver version); 2e-3 stays far below a different rig's O(1).
     assert!(worst < 2e-3, "{worst}");
 }

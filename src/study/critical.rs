@@ -125,7 +125,16 @@ pub fn first_synchronous_critical(
                 };
                 if next.0 <= s / 60.0 {
                     // Refine this crossing; if it is not a clean sign change, go on.
-                    if let Some(c) = refine(rig, load_n, (*sp, m.0), (s, next.0), rel_tol, opts, &mut warm, &mut evaluations)? {
+                    if let Some(c) = refine(
+                        rig,
+                        load_n,
+                        (*sp, m.0),
+                        (s, next.0),
+                        rel_tol,
+                        opts,
+                        &mut warm,
+                        &mut evaluations,
+                    )? {
                         found = Some(c);
                         break 'grid;
                     }
@@ -155,7 +164,9 @@ fn refine(
 ) -> Result<Option<FirstCritical>, StudyError> {
     let (a0, b0) = (a, b);
     let guess = |s: f64| fa0 + (fb0 - fa0) * (s - a0) / (b0 - a0);
-    let mut g = |s: f64, warm: &mut Option<EquilibriumState>| -> Result<Option<(f64, Whirl, f64, f64)>, StudyError> {
+    let mut g = |s: f64,
+                 warm: &mut Option<EquilibriumState>|
+     -> Result<Option<(f64, Whirl, f64, f64)>, StudyError> {
         let modes = modes_at(rig, load_n, s, warm, opts)?;
         *evaluations += 1;
         Ok(nearest(&modes, guess(s)).map(|m| (m.0 - s / 60.0, m.1, m.2, m.0)))
@@ -171,7 +182,11 @@ fn refine(
             break;
         }
         let s = (a * gb - b * ga) / (gb - ga);
-        let s = if s > a.min(b) && s < a.max(b) { s } else { 0.5 * (a + b) };
+        let s = if s > a.min(b) && s < a.max(b) {
+            s
+        } else {
+            0.5 * (a + b)
+        };
         let Some((gs, ..)) = g(s, warm)? else {
             return Ok(None);
         };

@@ -1037,7 +1037,7 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
                 .map(|c| {
                     format!(
                         "M_r = {} (the largest converged load, {:.1} N, gives M_r = {:.3} with \
-                         h_min = {:.2} µm; beyond it the tilted film touches at an edge)",
+                         h_min = {:.2} µm; no equilibrium converged beyond it)",
                         c.target_m_r,
                         c.load_n,
                         c.bearing.m_r,
