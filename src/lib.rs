@@ -12,6 +12,9 @@
 //!   converged coefficients (paper §2.4, eqs. 3–6, 12–14).
 //! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
 //!   (paper §2.2, eqs. 1–2, 15).
+//! * [`dynamics`] — Campbell diagrams, synchronous critical speeds, cMAC branch tracking over
+//!   speed and end load, support participation and unbalance response on the database or on
+//!   live equilibria (paper §2.5, §3.2, eqs. 15–18).
 //! * [`plot`] — the charts of the page and the study report, generic over plotters'
 //!   drawing backends (SVG natively, an HTML canvas in the page).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
@@ -20,11 +23,14 @@
 //! α inclination azimuth, M_r flexible-deformation index.
 
 pub mod database;
+pub mod dynamics;
 pub mod equilibrium;
 pub mod film;
 pub mod plot;
 pub mod rotor;
 pub mod web;
+#[cfg(target_arch = "wasm32")]
+pub mod web_dynamics;
 
 /// The crate version, as built.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
