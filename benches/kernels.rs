@@ -218,6 +218,51 @@ fn db_build_column(c: &mut Criterion) {
     g.finish();
 }
 
+/// Rotordynamics on the shipped database `www/data/default-rig.rldb` (the page's case;
+/// scripts/bench-wasm has the twins): a Campbell diagram of the default rig at 25 N over
+/// 141 speeds 1000–8000 rpm on the session's Craig–Bampton model, including the critical
+/// speeds and the chart conversion; and a load continuation over 31 loads (71 speeds each).
+fn dynamics_kernels(c: &mut Criterion) {
+    use rotorlab::dynamics::{linspace, track_loads, Session, TableSource, TrackOptions};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/default-rig.rldb");
+    let bytes = std::fs::read(path).expect("www/data/default-rig.rldb");
+    let session = Session::default_rig(&bytes).expect("session");
+    c.bench_function("dyn_campbell_141", |b| {
+        b.iter(|| {
+            session
+                .campbell_view(black_box(25.0), 1000.0, 8000.0, 141)
+                .unwrap()
+        })
+    });
+    let loads = linspace(0.0, 30.0, 31).unwrap();
+    let speeds = linspace(1000.0, 8000.0, 71).unwrap();
+    let mut g = c.benchmark_group("dyn");
+    g.sample_size(10);
+    g.bench_function("dyn_track_31_loads", |b| {
+        b.iter(|| {
+            let mut make =
+                |f: f64| -> Result<Box<dyn rotorlab::dynamics::CoefficientSource + '_>, _> {
+                    Ok(Box::new(TableSource::new(
+                        &session.table,
+                        &session.assembly,
+                        f,
+                        true,
+                    )?))
+                };
+            track_loads(
+                &session.model,
+                &mut make,
+                &loads,
+                &speeds,
+                &TrackOptions::default(),
+            )
+            .unwrap()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(dyn_benches, dynamics_kernels);
 criterion_group!(
     benches,
     db_build_column,
@@ -228,4 +273,4 @@ criterion_group!(
     rotor_kernels
 );
 criterion_group!(plot_benches, plot_kernels);
-criterion_main!(benches, plot_benches);
+criterion_main!(dyn_benches, benches, plot_benches);

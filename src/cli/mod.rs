@@ -4,9 +4,13 @@ use clap::{Parser, Subcommand};
 
 mod bearing;
 mod build_db;
+mod campbell;
 mod db;
+mod dyn_common;
 mod equilibrium;
 mod modal;
+mod track;
+mod unbalance;
 
 #[derive(Parser)]
 #[command(
@@ -35,6 +39,12 @@ enum Command {
     Equilibrium(equilibrium::EquilibriumArgs),
     /// One journal bearing: film force, moments, p_max, h_min and the 8 coefficients.
     Bearing(bearing::BearingArgs),
+    /// Campbell diagram at one end load: cMAC-tracked branches, critical speeds (docs/cli.md).
+    Campbell(campbell::CampbellArgs),
+    /// Synchronous branches continued over the end load: critical speeds, cMAC, participation.
+    Track(track::TrackArgs),
+    /// Unbalance response: amplitude and phase versus speed at chosen nodes.
+    Unbalance(unbalance::UnbalanceArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -51,5 +61,8 @@ pub fn run() -> i32 {
         Command::Modal(args) => modal::run(args),
         Command::Bearing(args) => bearing::run(&args),
         Command::Equilibrium(args) => equilibrium::run(&args),
+        Command::Campbell(args) => campbell::run(&args),
+        Command::Track(args) => track::run(&args),
+        Command::Unbalance(args) => unbalance::run(&args),
     }
 }
