@@ -137,7 +137,18 @@ fn whirl_classification_on_known_cases() {
     let model = rigid_rotor(1e6, 1e6, 0.0, 0.3);
     let asm = Assembly::new(&model).unwrap();
     let full = DynamicModel::full(&asm);
-    let modes = full.modes(rpm_to_rad_s(6000.0), &[], 4).unwrap();
+    // (The cylindrical pair is degenerate — √(2k/m) twice, gyroscopically uncoupled — so any
+    // combination of its FW and BW circles is an eigenvector: only the conical pair has a
+    // defined whirl.)
+    let (m, _, _) = rigid_inertia(0.3);
+    let f_cyl = (2.0e6 / m).sqrt() / std::f64::consts::TAU;
+    let modes: Vec<_> = full
+        .modes(rpm_to_rad_s(6000.0), &[], 4)
+        .unwrap()
+        .into_iter()
+        .filter(|m| (m.frequency_hz - f_cyl).abs() > 0.01 * f_cyl)
+        .collect();
+    assert_eq!(modes.len(), 2);
     let fw: Vec<_> = modes.iter().filter(|m| m.whirl == Whirl::Forward).collect();
     let bw: Vec<_> = modes
         .iter()

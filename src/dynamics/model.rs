@@ -329,28 +329,49 @@ impl DynamicModel {
         max_modes: usize,
     ) -> Result<Vec<DynMode>, DynamicsError> {
         let (k, c) = self.system(speed_rad_s, supports)?;
-        let eig = quadratic_eigen(&self.m, &c, &k, true)?;
-        let vectors = eig
-            .vectors
-            .as_ref()
-            .ok_or_else(|| invalid("eigen-solve", "returned no vectors"))?;
+        // Eigenvalues of the state space only; the vectors of the (few) wanted modes by
+        // inverse iteration on the n × n quadratic pencil — cheaper than all 2n vectors.
+        let eig = quadratic_eigen(&self.m, &c, &k, false)?;
         let tol = RIGID_BODY_TOLERANCE * eig.scale;
-        let mut idx: Vec<usize> = (0..eig.eigenvalues.len())
-            .filter(|&j| {
-                let l = eig.eigenvalues[j];
-                l.im > 0.0 && l.norm() > tol && l.re.is_finite()
-            })
+        let mut lambdas: Vec<Complex64> = eig
+            .eigenvalues
+            .iter()
+            .copied()
+            .filter(|l| l.im > 0.0 && l.norm() > tol && l.re.is_finite())
             .collect();
-        idx.sort_by(|&a, &b| {
-            eig.eigenvalues[a]
-                .norm()
-                .total_cmp(&eig.eigenvalues[b].norm())
-        });
-        idx.truncate(max_modes);
-        Ok(idx
+        lambdas.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        lambdas.truncate(max_modes);
+        lambdas
             .into_iter()
-            .map(|j| self.make_mode(eig.eigenvalues[j], vectors.column(j).into_owned()))
-            .collect())
+            .map(|l| Ok(self.make_mode(l, self.pencil_vector(&k, &c, l)?)))
+            .collect()
+    }
+
+    /// The eigenvector of (λ² M + λ C + K) φ = 0 for a known eigenvalue λ: two steps of
+    /// inverse iteration with the shift λ (1 + 1e-12 i) from a fixed start vector.
+    fn pencil_vector(
+        &self,
+        k: &DMatrix<f64>,
+        c: &DMatrix<f64>,
+        lambda: Complex64,
+    ) -> Result<DVector<Complex64>, DynamicsError> {
+        let n = self.size();
+        let s = lambda * Complex64::new(1.0, 1e-12);
+        let s2 = s * s;
+        let a = DMatrix::from_fn(n, n, |i, j| s2 * self.m[(i, j)] + s * c[(i, j)] + k[(i, j)]);
+        let lu = a.lu();
+        let mut v = DVector::from_fn(n, |i, _| Complex64::new(1.0 + 0.1 * i as f64, 0.3));
+        for _ in 0..2 {
+            v = lu
+                .solve(&v)
+                .ok_or_else(|| invalid("eigenvector", "singular shifted pencil"))?;
+            let nrm = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+            if !(nrm.is_finite() && nrm > 0.0) {
+                return Err(invalid("eigenvector", "inverse iteration failed"));
+            }
+            v /= Complex64::new(nrm, 0.0);
+        }
+        Ok(v)
     }
 
     fn make_mode(&self, lambda: Complex64, mut shape: DVector<Complex64>) -> DynMode {
