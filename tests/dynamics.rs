@@ -652,3 +652,29 @@ fn load_tracking_follows_each_branch_by_cmac() {
         }
     }
 }
+
+#[test]
+fn live_source_agrees_with_the_database_at_a_grid_node() {
+    let rig = Rig::default_rig().unwrap();
+    let db = physical_database(&rig, &[0.0, 10.0], &[2000.0, 3000.0]);
+    let table = db.lookup_table().unwrap();
+    let mut live =
+        rotorlab::dynamics::LiveSource::new(&rig, 10.0, PointOptions::default()).unwrap();
+    // Solved along speed (warm-started from 2500 rpm for 3000 rpm).
+    live.at(2500.0).unwrap();
+    let a = live.at(3000.0).unwrap();
+    assert_eq!(live.states().len(), 2);
+    let b = TableSource::new(&table, &rig.assembly, 10.0, false)
+        .unwrap()
+        .at(3000.0)
+        .unwrap();
+    // Both are converged equilibria (eq. 14, r_rel < 1e-5) from different starts: their
+    // coefficients agree to the Newton tolerance, far inside 1e-3.
+    for (x, y) in a.supports.iter().zip(&b.supports) {
+        assert_eq!(x.node, y.node);
+        let scale = y.k.abs().max();
+        assert!((x.k - y.k).abs().max() < 1e-3 * scale, "{} vs {}", x.k, y.k);
+        let scale = y.c.abs().max();
+        assert!((x.c - y.c).abs().max() < 1e-3 * scale);
+    }
+}

@@ -15,7 +15,7 @@ use nalgebra::DVector;
 use serde::Serialize;
 
 use super::critical::{critical_speeds, CriticalSpeed};
-use super::model::{cmac_mass, DynMode, DynamicModel};
+use super::model::{cmac_pre, mass_products, DynMode, DynamicModel};
 use super::sources::{CoefficientSource, JournalCoefficients};
 use super::{invalid, rpm_to_rad_s, DynamicsError};
 use crate::rotor::{Complex64, Whirl};
@@ -178,9 +178,11 @@ pub(crate) fn assign_by_cmac(
     min: f64,
 ) -> Vec<Option<(usize, f64)>> {
     let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * cand.len());
+    let ma = mass_products(m, prev);
+    let mb = mass_products(m, cand);
     for (i, a) in prev.iter().enumerate() {
         for (j, b) in cand.iter().enumerate() {
-            pairs.push((cmac_mass(m, a, b), i, j));
+            pairs.push((cmac_pre(a, &ma[i], b, &mb[j]), i, j));
         }
     }
     pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
@@ -278,17 +280,22 @@ pub fn campbell(
         let here: Vec<usize> = (0..branches.len())
             .filter(|&b| branches[b].points.last().is_some_and(|p| p.speed_rpm == s))
             .collect();
-        for (x, &a) in here.iter().enumerate() {
-            for &b in &here[x + 1..] {
-                let c = cmac_mass(
-                    model.mass(),
-                    &branches[a].points.last().expect("point").shape,
-                    &branches[b].points.last().expect("point").shape,
-                );
+        let shapes: Vec<&DVector<Complex64>> = here
+            .iter()
+            .map(|&b| &branches[b].points.last().expect("point").shape)
+            .collect();
+        let ms = mass_products(model.mass(), &shapes);
+        let mut other = vec![0.0f64; here.len()];
+        for x in 0..here.len() {
+            for y in x + 1..here.len() {
+                let c = cmac_pre(shapes[x], &ms[x], shapes[y], &ms[y]);
                 max_inter = max_inter.max(c);
-                branches[a].max_cmac_other = branches[a].max_cmac_other.max(c);
-                branches[b].max_cmac_other = branches[b].max_cmac_other.max(c);
+                other[x] = other[x].max(c);
+                other[y] = other[y].max(c);
             }
+        }
+        for (&b, o) in here.iter().zip(other) {
+            branches[b].max_cmac_other = branches[b].max_cmac_other.max(o);
         }
     }
     let any_clamped = coefficients.iter().any(|c| c.clamped);

@@ -389,7 +389,7 @@ impl DynamicModel {
         if mm > 0.0 {
             shape /= Complex64::new(mm.sqrt(), 0.0);
         }
-        let xy = self.node_xy(&shape);
+        // The whirl sense is invariant to the complex scaling: reuse the first expansion.
         let (whirl, forward_fraction) = whirl_of(&xy);
         let tau = std::f64::consts::TAU;
         DynMode {
@@ -475,6 +475,33 @@ fn real_times(a: &DMatrix<f64>, v: &DVector<Complex64>) -> DVector<Complex64> {
 fn quad_form(m: &DMatrix<f64>, a: &DVector<Complex64>, b: &DVector<Complex64>) -> Complex64 {
     let mb = real_times(m, b);
     a.iter().zip(mb.iter()).map(|(x, y)| x.conj() * y).sum()
+}
+
+/// M v for each v (real M, complex v): the products [`cmac_pre`] reuses.
+pub(crate) fn mass_products(
+    m: &DMatrix<f64>,
+    vs: &[&DVector<Complex64>],
+) -> Vec<DVector<Complex64>> {
+    vs.iter().map(|v| real_times(m, v)).collect()
+}
+
+/// eq. 18 from precomputed products ma = M a, mb = M b.
+pub(crate) fn cmac_pre(
+    a: &DVector<Complex64>,
+    ma: &DVector<Complex64>,
+    b: &DVector<Complex64>,
+    mb: &DVector<Complex64>,
+) -> f64 {
+    let dot = |x: &DVector<Complex64>, y: &DVector<Complex64>| -> Complex64 {
+        x.iter().zip(y.iter()).map(|(p, q)| p.conj() * q).sum()
+    };
+    let aa = dot(a, ma).re;
+    let bb = dot(b, mb).re;
+    if aa > 0.0 && bb > 0.0 {
+        (dot(a, mb).norm_sqr() / (aa * bb)).min(1.0)
+    } else {
+        0.0
+    }
 }
 
 /// The mass-weighted cMAC of eq. 18, |φ_aᴴ M φ_b|² / ((φ_aᴴ M φ_a)(φ_bᴴ M φ_b)), in

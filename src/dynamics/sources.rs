@@ -210,16 +210,22 @@ impl<'a> LiveSource<'a> {
 
 impl CoefficientSource for LiveSource<'_> {
     fn at(&mut self, speed_rpm: f64) -> Result<JournalCoefficients, DynamicsError> {
+        // Warm start: the solved state nearest in speed at this load, else (seeds from
+        // another load) the nearest in speed of any.
+        let same_load = |st: &&EquilibriumState| {
+            (st.load_n - self.load_n).abs() <= 1e-9 * (1.0 + self.load_n.abs())
+        };
+        let dist = |a: &&EquilibriumState, b: &&EquilibriumState| {
+            (a.speed_rpm - speed_rpm)
+                .abs()
+                .total_cmp(&(b.speed_rpm - speed_rpm).abs())
+        };
         let warm = self
             .states
             .iter()
-            .min_by(|a, b| {
-                (a.speed_rpm - speed_rpm)
-                    .abs()
-                    .total_cmp(&(b.speed_rpm - speed_rpm).abs())
-            })
-            .filter(|s| (s.load_n - self.load_n).abs() <= 1e-9 * (1.0 + self.load_n.abs()))
-            .or_else(|| self.states.last());
+            .filter(same_load)
+            .min_by(dist)
+            .or_else(|| self.states.iter().min_by(dist));
         let state = self
             .rig
             .solve(&mut self.films, self.load_n, speed_rpm, warm, &self.opts)
