@@ -69,7 +69,7 @@ fn track_and_unbalance_json() {
         "--loads",
         "0:30:4",
         "--speeds",
-        "9000:14000:21",
+        "1000:8000:29",
         "--json",
     ]);
     let branches = v["branches"].as_array().unwrap();
