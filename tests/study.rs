@@ -215,3 +215,51 @@ fn quick_columns_match_the_shipped_database() {
     // with an earlier solver version); 2e-3 stays far below a different rig's O(1).
     assert!(worst < 2e-3, "{worst}");
 }
+
+#[test]
+fn synchronous_branches_keep_their_identity_and_respond_branch_dependently() {
+    let s = quick();
+    let m = s.modal.as_ref().expect("modal part in the quick study");
+    let sums = m.summaries();
+    let get = |l: &str| {
+        sums.iter()
+            .find(|b| b.label == l)
+            .unwrap_or_else(|| panic!("no branch {l}"))
+    };
+    // The four synchronous branches of the paper exist and are continued through every load.
+    for l in ["FW", "BW", "H1", "H2"] {
+        let b = get(l);
+        let tb = m.tracking.branches.iter().find(|t| t.label == l).unwrap();
+        assert!(tb.points.iter().all(Option::is_some), "{l} lost");
+        // Mode shapes are preserved along the load (paper: "highly consistent"), and the
+        // branches stay distinct (paper: max inter-branch cMAC 0.0885).
+        assert!(b.min_adjacent_cmac > 0.99, "{l}: {}", b.min_adjacent_cmac);
+        // A local stiffness change of over a thousand per cent moves every critical speed by
+        // less than 1 %.
+        assert!(b.change_pct.abs() < 1.0, "{l}: {}", b.change_pct);
+    }
+    assert!(m.tracking.max_inter_branch_cmac < 0.0885);
+    assert!(get("FW").speed_rpm.0 < get("H1").speed_rpm.0);
+    let c = m.claims().unwrap();
+    // Branch dependence: the most sensitive branch changes > 10 × more than the least.
+    assert!(c.spread > 10.0, "{}", c.spread);
+    // Within each close pair the branch with the larger support participation (both
+    // measures) changes more. (The paper's cross-pair claims — FW/BW change least, and the
+    // full sensitivity ordering equals the participation ordering — are evaluated in the
+    // report; on the default rig they do not hold, see docs/validation.md.)
+    assert!(c.pairs_follow_participation, "{c:?}");
+    // Every reported critical speed lies on the 1X line (issue 7's criterion).
+    for cr in m
+        .low
+        .all_criticals()
+        .into_iter()
+        .chain(m.high.all_criticals())
+    {
+        assert!(
+            (cr.frequency_hz - cr.speed_rpm / 60.0).abs() < 1e-6 * cr.frequency_hz,
+            "{} at {} rpm",
+            cr.label,
+            cr.speed_rpm
+        );
+    }
+}

@@ -8,11 +8,14 @@
 //! * [`support`] — load columns of coupled equilibria, traces T_r(K), T_r(C), M_r (§3.1);
 //! * [`film_states`] — Fig. 9's states at prescribed M_r of J4 (root finding in load);
 //! * [`critical`] — the first synchronous critical speed (Fig. 12's speed);
+//! * [`modal`] — Figs. 13–15 with `crate::dynamics` (Campbell, branch continuation over
+//!   load by cMAC, participation);
 //! * [`validation`] — the literature comparisons;
 //! * [`paper`] — the paper's published numbers (reference text only).
 
 pub mod critical;
 pub mod film_states;
+pub mod modal;
 pub mod paper;
 pub mod report;
 pub mod support;
@@ -85,6 +88,10 @@ pub struct StudyOptions {
     pub validation_film: bool,
     /// Equilibrium options (λ of M_r, Newton controls).
     pub point: PointOptions,
+    /// Loads of the modal branch continuation (Figs. 13–15), N; empty: no modal part.
+    pub modal_loads_n: Vec<f64>,
+    /// Speeds of every Campbell sweep of the modal part, rpm.
+    pub modal_speeds_rpm: Vec<f64>,
 }
 
 fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
@@ -113,6 +120,8 @@ impl StudyOptions {
             bootstrap_samples: 1000,
             validation_film: true,
             point: PointOptions::default(),
+            modal_loads_n: linspace(0.0, 30.0, 31),
+            modal_speeds_rpm: linspace(1000.0, 8000.0, 71),
         }
     }
 
@@ -129,6 +138,8 @@ impl StudyOptions {
             database_grid: (linspace(0.0, 30.0, 7), linspace(1000.0, 8000.0, 4)),
             bootstrap_samples: 200,
             validation_film: false,
+            modal_loads_n: linspace(0.0, 30.0, 3),
+            modal_speeds_rpm: linspace(1000.0, 8000.0, 15),
             ..Self::full()
         }
     }
@@ -207,6 +218,8 @@ pub struct Study {
     pub fig12: Option<LoadColumn>,
     /// Database statistics.
     pub database: DatabaseSummary,
+    /// Figs. 13–15 (None when not requested).
+    pub modal: Option<modal::ModalStudy>,
     /// Validation rows.
     pub validation: Vec<ValidationRow>,
     /// Coupled equilibria solved in total (without the database).
@@ -448,6 +461,20 @@ pub fn run(
         }
     };
 
+    let modal = if opts.modal_loads_n.is_empty() {
+        None
+    } else {
+        let m = modal::modal_study(
+            rig,
+            &opts.modal_loads_n,
+            &opts.modal_speeds_rpm,
+            p,
+            progress,
+        )?;
+        solved += opts.modal_speeds_rpm.len() * (opts.modal_loads_n.len() + 2);
+        Some(m)
+    };
+
     progress("validation");
     let validation = validation::validation_rows(opts.validation_film)?;
 
@@ -468,6 +495,7 @@ pub fn run(
         critical,
         fig12,
         database,
+        modal,
         validation,
         equilibria_solved: solved,
     })

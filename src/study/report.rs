@@ -3,13 +3,16 @@
 
 use std::fmt::Write as _;
 
+use super::modal::{label_rank, ModalStudy};
 use super::paper;
 use super::support::{dimensionless, trace_k, LoadColumn};
 use super::{journal_index, Study, StudyError};
+use crate::dynamics;
 use crate::plot::svg::{pressure_map_svg, render_svg_oversampled};
 use crate::plot::{
-    draw_film_thickness, draw_line_chart, draw_rotor_sketch, FieldMarker, FilmStation,
-    FilmThicknessData, LineChartData, PressureMapData, Series, SeriesKind, Style,
+    draw_campbell, draw_film_thickness, draw_line_chart, draw_mode_shapes, draw_participation,
+    draw_rotor_sketch, FieldMarker, FilmStation, FilmThicknessData, LineChartData, PressureMapData,
+    Series, SeriesKind, Style,
 };
 
 /// One file of the report.
@@ -103,6 +106,39 @@ fn panels_svg(
         svgs.push(svg);
     }
     Ok(compose(width, height, cols, &svgs))
+}
+
+fn modal_figures(m: &ModalStudy) -> Result<Vec<Figure>, StudyError> {
+    let style = Style::default();
+    let mut camp = Vec::new();
+    for data in [&m.campbell_charts.0, &m.campbell_charts.1] {
+        let (svg, _) = render_svg_oversampled(600, 460, OVERSAMPLE, &style, |a, st| {
+            draw_campbell(a, data, st)
+        })?;
+        camp.push(svg);
+    }
+    let n_panels = m.modes.branches.len().max(1) as u32;
+    let (modes, _) =
+        render_svg_oversampled(900, 150 + 170 * n_panels, OVERSAMPLE, &style, |a, st| {
+            draw_mode_shapes(a, &m.modes, st)
+        })?;
+    let (part, _) = render_svg_oversampled(900, 420, OVERSAMPLE, &style, |a, st| {
+        draw_participation(a, &m.participation, st)
+    })?;
+    Ok(vec![
+        Figure {
+            file_name: "fig13_campbell.svg".into(),
+            svg: compose(600, 460, 2, &camp),
+        },
+        Figure {
+            file_name: "fig14_mode_shapes.svg".into(),
+            svg: modes,
+        },
+        Figure {
+            file_name: "fig15_participation.svg".into(),
+            svg: part,
+        },
+    ])
 }
 
 fn line(title: &str, x: &str, y: &str, series: Vec<Series>, log_y: bool) -> LineChartData {
@@ -408,8 +444,182 @@ pub fn render(study: &Study, info: &RunInfo) -> Result<Report, StudyError> {
     if let Some(col) = &study.fig12 {
         figures.push(fig12(study, col)?);
     }
+    if let Some(m) = &study.modal {
+        figures.extend(modal_figures(m)?);
+    }
     let markdown = markdown(study, info);
     Ok(Report { markdown, figures })
+}
+
+fn modal_markdown(md: &mut String, m: &ModalStudy, db_max_rpm: f64) {
+    let (f0, f1) = (
+        m.loads_n.first().copied().unwrap_or(f64::NAN),
+        m.loads_n.last().copied().unwrap_or(f64::NAN),
+    );
+    let _ = writeln!(
+        md,
+        "Campbell sweeps over {}–{} rpm ({} speeds) at every end load of {f0}–{f1} N ({} \
+         loads), with the journals' full non-symmetric K_oil, C_oil from live coupled \
+         equilibria at each speed (`dynamics::LiveSource`, no interpolation) in a \
+         Craig–Bampton model with {} fixed-interface modes \
+         (`dynamics::DynamicModel`). Synchronous critical speeds by root finding on \
+         f(Ω) − Ω/60; branches continued over the load by the largest mass-weighted cMAC \
+         (eq. 18) against their preceding state; labels FW, BW, H1, H2 as defined in \
+         docs/theory.md. \"Low\" and \"high deformation\" are F = {f0} N and {f1} N.\n",
+        m.speeds_rpm.first().copied().unwrap_or(f64::NAN),
+        m.speeds_rpm.last().copied().unwrap_or(f64::NAN),
+        m.speeds_rpm.len(),
+        m.loads_n.len(),
+        super::modal::CB_MODES
+    );
+    let _ = writeln!(
+        md,
+        "### Fig. 13 — Campbell diagrams at low and high deformation\n"
+    );
+    img(md, "fig13_campbell.svg", "Fig. 13: Campbell diagrams");
+    let mut sums = m.summaries();
+    sums.sort_by_key(|b| label_rank(&b.label));
+    let paper_change = |l: &str| match l {
+        "FW" => format!("{:+.5} %", paper::CRITICAL_CHANGE_PCT[0]),
+        "BW" => format!("{:+.5} %", paper::CRITICAL_CHANGE_PCT[1]),
+        "H1" => format!("{:+.5} %", paper::CRITICAL_CHANGE_PCT[2]),
+        "H2" => format!("{:+.5} %", paper::CRITICAL_CHANGE_PCT[3]),
+        _ => "—".into(),
+    };
+    let _ = writeln!(
+        md,
+        "| branch | critical speed at {f0} N (rpm) | at {f1} N (rpm) | change | paper | min adjacent cMAC | max cMAC to another branch |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
+    for b in &sums {
+        let _ = writeln!(
+            md,
+            "| {} | {:.4} | {:.4} | {:+.5} % | {} | {:.6} | {:.2e} |",
+            b.label,
+            b.speed_rpm.0,
+            b.speed_rpm.1,
+            b.change_pct,
+            paper_change(&b.label),
+            b.min_adjacent_cmac,
+            b.max_cmac_other
+        );
+    }
+    let lost: Vec<&str> = m
+        .tracking
+        .branches
+        .iter()
+        .filter(|b| b.points.iter().any(Option::is_none))
+        .map(|b| b.label.as_str())
+        .collect();
+    let unmatched: Vec<String> = m
+        .tracking
+        .loads_n
+        .iter()
+        .zip(&m.tracking.unmatched_rpm)
+        .filter(|(_, u)| !u.is_empty())
+        .map(|(f, u)| {
+            format!(
+                "{f} N: {}",
+                u.iter()
+                    .map(|v| format!("{v:.1}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        })
+        .collect();
+    let _ = writeln!(
+        md,
+        "\nMaximum inter-branch cMAC over all loads: {:.2e} (paper {}). {}{}\n",
+        m.tracking.max_inter_branch_cmac,
+        paper::MAX_INTER_BRANCH_CMAC,
+        if lost.is_empty() {
+            "Every branch was continued through every load. ".to_string()
+        } else {
+            format!("Branches lost at some load: {}. ", lost.join(", "))
+        },
+        if unmatched.is_empty() {
+            format!(
+                "No additional synchronous intersection appears at high load in this speed \
+                 range (the paper reports one at {} rpm).",
+                paper::EXTRA_INTERSECTION_RPM
+            )
+        } else {
+            format!(
+                "Crossings no branch took (new intersections): {} (paper: one at {} rpm).",
+                unmatched.join("; "),
+                paper::EXTRA_INTERSECTION_RPM
+            )
+        }
+    );
+    let onset = |c: &dynamics::Campbell| match ModalStudy::instability_onset(c) {
+        Some((s, l, f)) => format!(
+            "from {s:.0} rpm ({l}, {f:.1} Hz = {:.2} × Ω/60)",
+            f / (s / 60.0)
+        ),
+        None => "nowhere in the range".to_string(),
+    };
+    let _ = writeln!(
+        md,
+        "Not in the paper: as the speed rises a branch loses its damping and becomes \
+         unstable (sub-synchronous oil whirl; the ratio to 1X is given) — on the speed grid \
+         at F = {f0} N {}, at F = {f1} N {}. {}\n",
+        onset(&m.low),
+        onset(&m.high),
+        match [&m.low, &m.high]
+            .iter()
+            .filter_map(|c| ModalStudy::instability_onset(c))
+            .map(|o| o.0)
+            .reduce(f64::min)
+        {
+            Some(s) if s > db_max_rpm => format!(
+                "Up to the database's {db_max_rpm:.0} rpm every tracked mode is stable at both loads."
+            ),
+            Some(_) => format!(
+                "Whirl instability thus starts inside the database's speed range (≤ {db_max_rpm:.0} rpm)."
+            ),
+            None => String::new(),
+        }
+    );
+    let _ = writeln!(
+        md,
+        "### Fig. 14 — mode shapes of the synchronous branches\n"
+    );
+    img(md, "fig14_mode_shapes.svg", "Fig. 14: mode shapes");
+    let _ = writeln!(md, "### Fig. 15 — support participation\n");
+    img(md, "fig15_participation.svg", "Fig. 15: participation");
+    let fw = sums.iter().find(|b| b.label == "FW").cloned();
+    let _ = writeln!(
+        md,
+        "| branch | stiffness participation at {f0} N | at {f1} N | displacement participation at {f0} N | at {f1} N | ratios to FW (stiffness, displacement, at {f0} N) | \\|change\\| |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
+    for b in &sums {
+        let ratio = fw.as_ref().map_or("—".to_string(), |f| {
+            format!(
+                "×{:.2}, ×{:.2}",
+                b.participation_low_pct.0 / f.participation_low_pct.0,
+                b.participation_low_pct.1 / f.participation_low_pct.1
+            )
+        });
+        let _ = writeln!(
+            md,
+            "| {} | {:.4} % | {:.4} % | {:.4} % | {:.4} % | {ratio} | {:.5} % |",
+            b.label,
+            b.participation_low_pct.0,
+            b.participation_high_pct.0,
+            b.participation_low_pct.1,
+            b.participation_high_pct.1,
+            b.change_pct.abs()
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nPaper (low deformation): H2 reaches {} % and {} %, ×{} and ×{} the FW values.\n",
+        paper::H2_PARTICIPATION_PCT.0,
+        paper::H2_PARTICIPATION_PCT.1,
+        paper::H2_OVER_FW_PARTICIPATION.0,
+        paper::H2_OVER_FW_PARTICIPATION.1
+    );
 }
 
 fn img(md: &mut String, file: &str, alt: &str) {
@@ -793,13 +1003,18 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
         md,
         "### Figs. 13–15 — Campbell diagrams, mode shapes, participation\n"
     );
-    let _ = writeln!(
-        md,
-        "**Not yet available.** These need the continuous branch tracking over load by cMAC \
-         (eq. 18) and the participation measures of `rotorlab::dynamics`, which was not on \
-         main when this report was generated. No number is given here rather than an \
-         unchecked one; the table below lists the paper's values with ours left open.\n"
-    );
+    match &s.modal {
+        Some(m) => modal_markdown(&mut md, m, s.database.ranges.1 .1),
+        None => {
+            let _ = writeln!(
+                md,
+                "**Not yet available.** These need the continuous branch tracking over load by \
+                 cMAC (eq. 18) and the participation measures of `rotorlab::dynamics`, which \
+                 was not run for this report. No number is given here rather than an \
+                 unchecked one; the table below lists the paper's values with ours left open.\n"
+            );
+        }
+    }
 
     // ---- Headline table
     let _ = writeln!(md, "## 3. Headline numbers side by side\n");
@@ -886,34 +1101,74 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
             }
         );
     }
-    let pending = "not yet available";
+    let pending = "not yet available".to_string();
+    let sums = s.modal.as_ref().map(|m| m.summaries()).unwrap_or_default();
+    let get = |l: &str| sums.iter().find(|b| b.label == l);
     let labels = ["FW", "BW", "H1", "H2"];
     for (k, l) in labels.iter().enumerate() {
+        let ours = get(l).map_or(pending.clone(), |b| {
+            format!(
+                "{:+.5} % ({:.1} → {:.1} rpm)",
+                b.change_pct, b.speed_rpm.0, b.speed_rpm.1
+            )
+        });
         let _ = writeln!(
             md,
-            "| {l} critical-speed change, low → high deformation | {:+.5} % | {pending} |",
+            "| {l} critical-speed change, low → high deformation | {:+.5} % | {ours} |",
             paper::CRITICAL_CHANGE_PCT[k]
         );
     }
+    let cm = match (get("FW"), get("BW")) {
+        (Some(f), Some(b)) => format!("{:.6}, {:.6}", f.min_adjacent_cmac, b.min_adjacent_cmac),
+        _ => pending.clone(),
+    };
     let _ = writeln!(
         md,
-        "| min adjacent cMAC (FW, BW) | {}, {} | {pending} |",
+        "| min adjacent cMAC (FW, BW) | {}, {} | {cm} |",
         paper::MIN_ADJACENT_CMAC.0,
         paper::MIN_ADJACENT_CMAC.1
     );
+    let inter = s.modal.as_ref().map_or(pending.clone(), |m| {
+        format!("{:.2e}", m.tracking.max_inter_branch_cmac)
+    });
     let _ = writeln!(
         md,
-        "| max inter-branch cMAC | {} | {pending} |",
+        "| max inter-branch cMAC | {} | {inter} |",
         paper::MAX_INTER_BRANCH_CMAC
     );
+    let part = match (get("H2"), get("FW")) {
+        (Some(h), Some(f)) => format!(
+            "{:.4} %, {:.4} % (×{:.1}, ×{:.1} FW)",
+            h.participation_low_pct.0,
+            h.participation_low_pct.1,
+            h.participation_low_pct.0 / f.participation_low_pct.0,
+            h.participation_low_pct.1 / f.participation_low_pct.1
+        ),
+        _ => pending.clone(),
+    };
     let _ = writeln!(
         md,
-        "| H2 participation (stiffness, displacement), low deformation | {} %, {} % (×{}, ×{} FW) | {pending} |",
+        "| H2 participation (stiffness, displacement), low deformation | {} %, {} % (×{}, ×{} FW) | {part} |",
         paper::H2_PARTICIPATION_PCT.0,
         paper::H2_PARTICIPATION_PCT.1,
         paper::H2_OVER_FW_PARTICIPATION.0,
         paper::H2_OVER_FW_PARTICIPATION.1
     );
+    if let Some(c) = s.modal.as_ref().and_then(|m| m.claims()) {
+        let yn = |b: bool| if b { "yes" } else { "**no**" };
+        let _ = writeln!(
+            md,
+            "| FW, BW change less than H1, H2 | yes | {} |",
+            yn(c.lower_change_less)
+        );
+        let _ = writeln!(
+            md,
+            "| sensitivity ordering = participation ordering | yes | {} (sensitivity {}; stiffness participation {}) |",
+            yn(c.follows_stiffness && c.follows_displacement),
+            c.sensitivity.join(" > "),
+            c.stiffness.join(" > ")
+        );
+    }
     let d = &s.database;
     let _ = writeln!(
         md,
@@ -1122,10 +1377,44 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
         d.max_inclination_deg,
         paper::MAX_INCLINATION_DEG
     );
-    let _ = writeln!(
-        md,
-        "* **The modal tables** (Figs. 13–15) are open until the dynamics module lands.\n"
-    );
+    match s.modal.as_ref().and_then(|m| m.claims()) {
+        None => {
+            let _ = writeln!(
+                md,
+                "* **The modal tables** (Figs. 13–15) are open: the dynamics part was not run.\n"
+            );
+        }
+        Some(c) => {
+            let _ =
+                writeln!(
+                md,
+                "* **Modal sensitivities.** The paper's claim that the lowest branches change least {} here \
+                 (|Δ| order {}), and the sensitivity ordering {} the participation ordering \
+                 across all four branches (participation order {}); {}. What carries over is \
+                 the branch dependence itself (the changes differ by a factor {:.0} between \
+                 branches) and that the global mode shapes are preserved (cMAC ≈ 1). A \
+                 plausible reason, not verified here: the end load stiffens J4 and softens J3 \
+                 at once, so a branch's net shift depends on how its participation splits \
+                 between them rather than on its total, and on strongly damped films a \
+                 stiffness participation says only part of the story.\n",
+                if c.lower_change_less { "holds" } else { "does not hold" },
+                c.sensitivity.join(" > "),
+                if c.follows_stiffness && c.follows_displacement {
+                    "follows"
+                } else {
+                    "does not follow"
+                },
+                c.stiffness.join(" > "),
+                if c.pairs_follow_participation {
+                    "within each close pair (FW/BW, H1/H2) the branch with the larger \
+                     participation does change more"
+                } else {
+                    "not even within the close pairs FW/BW and H1/H2"
+                },
+                c.spread
+            );
+        }
+    }
 
     // ---- Validation
     let _ = writeln!(md, "## Validation against the literature\n");
