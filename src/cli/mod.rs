@@ -9,9 +9,9 @@ mod db;
 mod dyn_common;
 mod equilibrium;
 mod modal;
+mod study;
 mod track;
 mod unbalance;
-mod study;
 
 #[derive(Parser)]
 #[command(
