@@ -210,6 +210,14 @@ fn equilibrium_point(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // The continuation step the page's sliders and the database builder use: undamped
+    // Newton from the neighbouring state (falls back to the damped start if that fails).
+    c.bench_function("equilibrium_point_continued", |b| {
+        b.iter(|| {
+            rig.solve_continued(&mut films, black_box(12.5), 3000.0, Some(&near), &opts)
+                .unwrap()
+        })
+    });
     // Portable band kernels (see film_solver), for the wasm/native comparison.
     rotorlab::film::use_portable_kernels(true);
     let mut portable = rig.films(3000.0).expect("films");

@@ -275,3 +275,38 @@ fn impossible_load_is_a_typed_error_not_a_nan() {
         .solve(&mut films, f64::NAN, 1000.0, None, &opts)
         .is_err());
 }
+
+#[test]
+fn continuation_step_reaches_the_cold_state_in_fewer_iterations() {
+    // `Rig::solve_continued` takes undamped Newton steps from the neighbouring state; it must
+    // land on the same equilibrium as a cold damped solve (both to r_rel < 1e-10, see
+    // `warm_start_and_paper_relaxation_reach_the_same_state`; exact Newton matrices at every
+    // step, since the chord reuse of warm starts only pays at eq. 14's 1e-5) with fewer
+    // iterations: 3 against 5 here.
+    let rig = Rig::default_rig().unwrap();
+    let mut films = rig.films(3000.0).unwrap();
+    let mut opts = PointOptions::default();
+    opts.newton.tol_rel = 1e-10;
+    opts.newton.reuse_jacobian = false;
+    let near = rig.solve(&mut films, 12.0, 3000.0, None, &opts).unwrap();
+    let cold = rig.solve(&mut films, 12.5, 3000.0, None, &opts).unwrap();
+    let cont = rig
+        .solve_continued(&mut films, 12.5, 3000.0, Some(&near), &opts)
+        .unwrap();
+    assert!(
+        cont.iterations < cold.iterations,
+        "{} vs {}",
+        cont.iterations,
+        cold.iterations
+    );
+    for (a, b) in cold.bearings.iter().zip(&cont.bearings) {
+        assert!((a.eccentricity - b.eccentricity).abs() < 1e-6);
+        assert!((a.m_r - b.m_r).abs() < 1e-6);
+        assert!((a.attitude_rad - b.attitude_rad).abs() < 1e-6);
+    }
+    // Without a warm state it is the plain cold solve.
+    let again = rig
+        .solve_continued(&mut films, 12.5, 3000.0, None, &opts)
+        .unwrap();
+    assert_eq!(again.iterations, cold.iterations);
+}

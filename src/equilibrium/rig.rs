@@ -138,6 +138,37 @@ impl Rig {
         HydrodynamicFilms::new(&self.system.bearings, rpm_to_rad_s(speed_rpm))
     }
 
+    /// Continuation step: the coupled equilibrium at (`load_n`, `speed_rpm`) starting from a
+    /// neighbouring converged state `warm`, as slider moves and database sweeps need it.
+    ///
+    /// From a nearby state the full Newton step is already inside the region of quadratic
+    /// convergence, so the first attempt takes undamped steps (2–3 iterations instead of the
+    /// 5 of the paper's 0.4-relaxed start); if it fails (film contact, divergence), the same
+    /// start is retried with `opts.newton.relaxation`, then a cold start. All attempts stop
+    /// on the same eq. 14 criteria, so the state is the same equilibrium. With `warm = None`
+    /// this is [`Rig::solve`].
+    pub fn solve_continued(
+        &self,
+        films: &mut HydrodynamicFilms,
+        load_n: f64,
+        speed_rpm: f64,
+        warm: Option<&EquilibriumState>,
+        opts: &PointOptions,
+    ) -> Result<EquilibriumState, EquilibriumError> {
+        let Some(w) = warm else {
+            return self.solve(films, load_n, speed_rpm, None, opts);
+        };
+        let mut full = opts.clone();
+        full.newton.relaxation = super::Relaxation::fixed(1.0);
+        if let Ok(s) = self.solve(films, load_n, speed_rpm, Some(w), &full) {
+            return Ok(s);
+        }
+        match self.solve(films, load_n, speed_rpm, Some(w), opts) {
+            Ok(s) => Ok(s),
+            Err(_) => self.solve(films, load_n, speed_rpm, None, opts),
+        }
+    }
+
     /// The coupled equilibrium at end load `load_n` (N) and `speed_rpm`, from `warm` (a
     /// previous state of this rig) or cold. `films` must come from [`Rig::films`]; its speed
     /// is set to `speed_rpm`.
