@@ -97,3 +97,17 @@ pub fn bench_equilibrium_point(warm: bool) -> Result<u32, JsError> {
         Ok(state.iterations as u32)
     })
 }
+
+/// `equilibrium_point_continued`: the continuation step of the page's sliders and the
+/// database builder ([`crate::equilibrium::Rig::solve_continued`]) from the 12 N state to
+/// 12.5 N at 3000 rpm; returns the Newton iterations.
+#[wasm_bindgen(js_name = benchEquilibriumPointContinued)]
+pub fn bench_equilibrium_point_continued() -> Result<u32, JsError> {
+    with_rig(|c| {
+        let state = c
+            .rig
+            .solve_continued(&mut c.films, 12.5, 3000.0, Some(&c.near), &c.opts)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(state.iterations as u32)
+    })
+}
