@@ -21,7 +21,7 @@ const root = opt('--root', null);
 
 const mounts = root
   ? [['/', path.resolve(root)]]
-  : [['/pkg/', path.join(repo, 'pkg')], ['/', path.join(repo, 'www')]];
+  : [['/pkg/', path.join(repo, 'pkg')], ['/study/', path.join(repo, 'docs', 'study')], ['/', path.join(repo, 'www')]];
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',
@@ -32,7 +32,7 @@ const MIME = {
   '.wasm': 'application/wasm',
   '.svg': 'image/svg+xml',
   '.png': 'image/png',
-  '.md': 'text/markdown; charset=utf-8',
+  '.md': 'text/plain; charset=utf-8',
   '.bin': 'application/octet-stream',
   '.rldb': 'application/octet-stream',
   '.ts': 'text/plain; charset=utf-8',

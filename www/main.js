@@ -1,31 +1,319 @@
-// Glue only: load the wasm module, wire the controls, show what Rust computed.
-import init, { version, minFilmThickness } from './pkg/rotorlab.js';
+// Glue only: wire the controls, the solver worker, the database fetch and the canvases to the
+// Rust/wasm side (src/web/). Chart data, drawing, hover texts, CSV, URL validation: all Rust.
+import init, { version, Charts, parseQuery, stateQuery, liveGrids } from './pkg/rotorlab.js';
 
 const $ = (id) => document.getElementById(id);
+const LIVE_CHARTS = ['pressure', 'film', 'rotor', 'mr', 'k', 'c', 'trk', 'ratio'];
+const DB_CHARTS = ['mr', 'k', 'c', 'trk', 'ratio'];
 
-function showError(message) {
-  const banner = $('banner');
-  banner.textContent = message;
-  banner.hidden = false;
+// Measurements read by the browser test (tests/e2e) and shown nowhere else.
+const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0 };
+window.rotorlabPerf = perf;
+
+// --- banners ---------------------------------------------------------------------------------
+function setBanner(kind, text, notice = false) {
+  let el = document.querySelector(`#banners [data-kind="${kind}"]`);
+  if (!el) {
+    el = document.createElement('div');
+    el.dataset.kind = kind;
+    el.dataset.testid = `banner-${kind}`;
+    el.setAttribute('role', notice ? 'status' : 'alert');
+    const span = document.createElement('span');
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.textContent = '×';
+    close.title = 'dismiss';
+    close.addEventListener('click', () => el.remove());
+    el.append(span, close);
+    $('banners').append(el);
+  }
+  el.className = notice ? 'banner notice' : 'banner';
+  el.firstChild.textContent = text;
 }
+const clearBanner = (kind) => document.querySelector(`#banners [data-kind="${kind}"]`)?.remove();
 
-function update() {
-  const eps = Number($('eps').value);
-  const ki = Number($('ki').value);
-  const dalpha = Number($('dalpha').value);
-  $('eps-out').textContent = eps.toFixed(2);
-  $('ki-out').textContent = ki.toFixed(2);
-  $('dalpha-out').textContent = dalpha.toFixed(0);
-  const h = minFilmThickness(eps, 0, ki, dalpha, 720);
-  $('hmin').textContent = h > 0 ? h.toFixed(4) : `${h.toFixed(4)} (film contact)`;
-}
-
+// --- start -----------------------------------------------------------------------------------
+let charts;
 try {
   await init();
-  $('version').textContent = version();
-  for (const id of ['eps', 'ki', 'dalpha']) $(id).addEventListener('input', update);
-  update();
+  charts = new Charts();
 } catch (err) {
-  showError(`The simulator could not start: ${err}`);
+  setBanner('start', `The simulator could not start (WebAssembly): ${err}`);
   throw err;
 }
+$('version').textContent = version();
+
+for (const [nt, nz] of liveGrids()) {
+  const o = document.createElement('option');
+  o.value = `${nt}x${nz}`;
+  o.textContent = `${nt}×${nz}${nt === 72 ? ' (database grid)' : ''}`;
+  $('grid').append(o);
+}
+
+const parsed = parseQuery(location.search);
+if (parsed.notices.length) setBanner('url', parsed.notices.join(' · '), true);
+let state = parsed.state;
+
+function showControls() {
+  $('load').value = state.load_n;
+  $('speed').value = state.speed_rpm;
+  $('lambda').value = state.lambda;
+  $('bearing').value = state.bearing;
+  $('cavitation').value = state.cavitation;
+  $('grid').value = `${state.grid[0]}x${state.grid[1]}`;
+  $('load-out').textContent = `${Number(state.load_n).toFixed(1)} N`;
+  $('speed-out').textContent = `${Math.round(state.speed_rpm)} rpm`;
+  $('lambda-out').textContent = Number(state.lambda).toFixed(1);
+}
+
+function readControls() {
+  const [nt, nz] = $('grid').value.split('x').map(Number);
+  state = {
+    load_n: Number($('load').value),
+    speed_rpm: Number($('speed').value),
+    lambda: Number($('lambda').value),
+    bearing: $('bearing').value,
+    cavitation: $('cavitation').value,
+    grid: [nt, nz],
+  };
+}
+
+function writeUrl() {
+  try {
+    history.replaceState(null, '', `?${stateQuery(state)}`);
+  } catch (err) {
+    setBanner('url', `Could not store the state in the URL: ${err}`, true);
+  }
+}
+
+// --- drawing ---------------------------------------------------------------------------------
+function draw(ids) {
+  const t0 = performance.now();
+  const dpr = window.devicePixelRatio || 1;
+  for (const id of ids) {
+    const canvas = $(`chart-${id}`);
+    if (!canvas) continue;
+    try {
+      if (charts.draw(id, canvas, dpr)) {
+        clearBanner(`draw-${id}`);
+        perf.draws += 1;
+        canvas.dataset.drawn = String(perf.draws);
+        if (perf.firstPlotMs === null) perf.firstPlotMs = performance.now();
+      }
+    } catch (err) {
+      setBanner(`draw-${id}`, `Chart “${id}” could not be drawn: ${err}`);
+    }
+  }
+  perf.drawMs.push(performance.now() - t0);
+}
+
+function showReadouts() {
+  const dl = $('readouts');
+  dl.replaceChildren();
+  for (const r of charts.readouts()) {
+    const dt = document.createElement('dt');
+    dt.textContent = r.label;
+    const dd = document.createElement('dd');
+    dd.textContent = r.value;
+    dd.dataset.key = r.key;
+    dl.append(dt, dd);
+  }
+}
+
+function applyOptions() {
+  try {
+    charts.setOptions(state.lambda, state.bearing);
+  } catch (err) {
+    setBanner('options', String(err));
+  }
+}
+
+// Hover readouts, PNG and CSV per chart.
+function download(name, blob) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+}
+
+for (const canvas of document.querySelectorAll('canvas[data-chart]')) {
+  const id = canvas.dataset.chart;
+  const out = $(`hover-${id}`);
+  canvas.addEventListener('mousemove', (e) => {
+    out.textContent = charts.hover(id, e.offsetX, e.offsetY) ?? '';
+  });
+  canvas.addEventListener('mouseleave', () => { out.textContent = ''; });
+}
+for (const tools of document.querySelectorAll('.tools[data-for]')) {
+  const id = tools.dataset.for;
+  const png = document.createElement('button');
+  png.type = 'button';
+  png.textContent = 'PNG';
+  png.title = 'download this chart as a PNG image';
+  png.addEventListener('click', () => $(`chart-${id}`).toBlob((b) => b && download(`rotorlab-${id}.png`, b), 'image/png'));
+  const csv = document.createElement('button');
+  csv.type = 'button';
+  csv.textContent = 'CSV';
+  csv.title = 'download the data behind this chart';
+  csv.addEventListener('click', () => download(`rotorlab-${id}.csv`, new Blob([charts.csv(id)], { type: 'text/csv' })));
+  tools.append(png, csv);
+}
+
+// --- the solver worker -------------------------------------------------------------------------
+let worker = null;
+let inFlight = null; // the request being solved
+let queued = null; // the newest request waiting (older ones are dropped)
+let nextId = 1;
+
+function startWorker() {
+  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  worker.onmessage = onWorkerMessage;
+  worker.onerror = (e) => {
+    e.preventDefault();
+    setBanner('solver', `The solver worker failed: ${e.message || 'unknown error'}. It is being restarted.`);
+    restartWorker();
+  };
+}
+
+function restartWorker() {
+  worker?.terminate();
+  inFlight = null;
+  startWorker();
+  requestSolve();
+}
+
+function send(req) {
+  inFlight = req;
+  $('solve-status').textContent = 'solving…';
+  worker.postMessage(req);
+}
+
+function requestSolve(tInput = performance.now()) {
+  const req = {
+    type: 'solve',
+    id: nextId++,
+    load: state.load_n,
+    speed: state.speed_rpm,
+    cavitation: state.cavitation,
+    grid: state.grid,
+    tInput,
+  };
+  if (inFlight) queued = req;
+  else send(req);
+}
+
+function onWorkerMessage(e) {
+  const m = e.data;
+  if (m.type === 'ready') return;
+  const req = inFlight;
+  inFlight = null;
+  if (m.type === 'result') {
+    perf.results += 1;
+    perf.solveMs.push(m.solveMs);
+    try {
+      charts.setLive(m.state);
+    } catch (err) {
+      setBanner('solver', `The solver returned an unreadable state: ${err}`);
+    }
+    clearBanner('solver');
+    draw(LIVE_CHARTS);
+    showReadouts();
+    if (req && req.tInput !== undefined && perf.results > 1) perf.redrawMs.push(performance.now() - req.tInput);
+    const s = m.state;
+    $('solve-status').textContent =
+      `converged in ${s.iterations} Newton iterations${s.warm ? ' (warm start)' : ''}, ` +
+      `r_rel = ${s.residual_rel.toExponential(1)}, solve ${m.solveMs.toFixed(0)} ms`;
+    $('solve-status').className = '';
+  } else if (m.type === 'error') {
+    perf.errors += 1;
+    const what = m.panic ? 'The solver crashed (Rust panic)' : 'This operating point did not solve';
+    setBanner('solver', `${what}: ${m.message}. The plots keep the last converged state.`);
+    $('solve-status').textContent = 'not converged — showing the last converged state';
+    $('solve-status').className = 'bad';
+    if (m.panic) {
+      worker.terminate();
+      startWorker();
+    }
+  }
+  if (queued) {
+    const next = queued;
+    queued = null;
+    send(next);
+  }
+}
+
+// --- the database ----------------------------------------------------------------------------
+async function loadDatabase() {
+  const bar = $('db-progress');
+  const status = $('db-status');
+  try {
+    const res = await fetch('data/default-rig.rldb');
+    if (!res.ok) throw new Error(`HTTP ${res.status} ${res.statusText}`);
+    const total = Number(res.headers.get('Content-Length')) || 0;
+    const reader = res.body.getReader();
+    const chunks = [];
+    let received = 0;
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      chunks.push(value);
+      received += value.length;
+      if (total) bar.value = received / total;
+      status.textContent = `${(received / 1024).toFixed(0)} KB${total ? ` of ${(total / 1024).toFixed(0)} KB` : ''}`;
+    }
+    const bytes = new Uint8Array(received);
+    let at = 0;
+    for (const c of chunks) { bytes.set(c, at); at += c.length; }
+    bar.value = 1;
+    const s = charts.loadDatabase(bytes);
+    status.textContent = `${s.loads[2]} loads × ${s.speeds[2]} speeds, ` +
+      `${(100 * s.converged_fraction).toFixed(0)} % converged`;
+    draw(DB_CHARTS);
+  } catch (err) {
+    bar.value = 0;
+    status.textContent = 'not available';
+    status.className = 'bad';
+    setBanner('database', `The coefficient database (data/default-rig.rldb) could not be loaded: ` +
+      `${err.message || err}. The live solve still works; charts 3–4 show the live point only.`);
+  }
+}
+
+// --- controls --------------------------------------------------------------------------------
+function onInput(e) {
+  const t = performance.now();
+  const before = state;
+  readControls();
+  showControls();
+  writeUrl();
+  const solveKeys = ['load_n', 'speed_rpm', 'cavitation'];
+  const needsSolve = solveKeys.some((k) => before[k] !== state[k]) || before.grid.join() !== state.grid.join();
+  if (before.lambda !== state.lambda || before.bearing !== state.bearing) {
+    applyOptions();
+    if (!needsSolve) {
+      draw(LIVE_CHARTS);
+      showReadouts();
+    }
+  }
+  if (needsSolve) requestSolve(e ? t : undefined);
+}
+
+for (const id of ['load', 'speed', 'lambda']) $(id).addEventListener('input', onInput);
+for (const id of ['bearing', 'cavitation', 'grid']) $(id).addEventListener('change', onInput);
+for (const b of document.querySelectorAll('.presets button')) {
+  b.addEventListener('click', (e) => {
+    $('load').value = b.dataset.load;
+    $('speed').value = 3000;
+    onInput(e);
+  });
+}
+window.addEventListener('resize', () => { draw(LIVE_CHARTS); });
+
+showControls();
+applyOptions();
+writeUrl();
+startWorker();
+requestSolve();
+loadDatabase();

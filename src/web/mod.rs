@@ -4,6 +4,16 @@
 
 use wasm_bindgen::prelude::*;
 
+pub mod canvas;
+pub mod charts;
+pub mod live;
+pub mod state;
+
+pub use canvas::Charts;
+pub use charts::{Board, ChartData, DatabaseSummary, Readout, CHART_IDS};
+pub use live::{LiveBearing, LiveError, LiveSession, LiveState, LIVE_GRIDS};
+pub use state::{PageState, ParsedState};
+
 /// Installs the panic hook so that a Rust panic shows up in the browser console with its
 /// message (the page turns it into a banner).
 #[wasm_bindgen(start)]
