@@ -248,3 +248,120 @@ fn js_wrappers_return_objects_and_throw() {
     let whirl = js_sys::Reflect::get(&arr.get(0), &"whirl".into()).unwrap();
     assert!(["forward", "backward", "mixed"].contains(&whirl.as_string().unwrap().as_str()));
 }
+
+// ---------------------------------------------------------------------------------------
+// The page: LiveSession (worker), Charts (main thread, without drawing: no DOM under node),
+// the URL state.
+
+#[cfg(target_arch = "wasm32")]
+fn get(v: &wasm_bindgen::JsValue, key: &str) -> wasm_bindgen::JsValue {
+    js_sys::Reflect::get(v, &key.into()).unwrap()
+}
+
+/// The live session in wasm gives the native equilibrium's numbers (same code, same
+/// floating point: the tolerance only absorbs libm differences of wasm's sin/cos/atan2).
+#[wasm_bindgen_test]
+fn live_session_matches_the_native_equilibrium() {
+    use rotorlab::equilibrium::{PointOptions, Rig};
+    let mut s = web::LiveSession::create("half-sommerfeld", 48, 11).unwrap();
+    let live = s.solve_point(12.5, 3000.0).unwrap();
+    let rig = Rig::new(
+        rotorlab::rotor::RotorModel::default_rig(),
+        Some(rotorlab::film::Grid::new(48, 11)),
+    )
+    .unwrap();
+    let mut films = rig.films(3000.0).unwrap();
+    let direct = rig
+        .solve(&mut films, 12.5, 3000.0, None, &PointOptions::default())
+        .unwrap();
+    for (a, b) in live.bearings.iter().zip(&direct.bearings) {
+        assert!(rel(a.eccentricity, b.eccentricity) < 1e-9);
+        assert!(rel(a.trace_k(), b.k[0][0] + b.k[1][1]) < 1e-9);
+    }
+    // state updates: warm start, the load moves J4 deeper into its clearance
+    let heavy = s.solve_point(25.0, 3000.0).unwrap();
+    assert!(heavy.warm);
+    assert!(heavy.bearings[3].eccentricity > live.bearings[3].eccentricity);
+}
+
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen_test]
+fn live_session_js_api_and_errors() {
+    let mut s = web::LiveSession::new("half-sommerfeld", 36, 9).unwrap();
+    let v = s.solve(10.0, 3000.0).unwrap();
+    assert_eq!(get(&v, "converged").as_bool(), Some(true));
+    let bearings = js_sys::Array::from(&get(&v, "bearings"));
+    assert_eq!(bearings.length(), 4);
+    let p = js_sys::Array::from(&get(&bearings.get(3), "pressure_pa"));
+    assert_eq!(p.length(), 36 * 9);
+    // errors come back as exceptions, and the session keeps working
+    assert!(s.solve(40.0, 3000.0).is_err());
+    assert!(s.solve(10.0, f64::NAN).is_err());
+    assert!(web::LiveSession::new("none", 36, 9).is_err());
+    assert!(web::LiveSession::new("reynolds", 37, 9).is_err());
+    assert!(s.reconfigure_js("reynolds", 36, 9).unwrap());
+    assert!(!s.reconfigure_js("reynolds", 36, 9).unwrap());
+    let again = s.solve(10.0, 3000.0).unwrap();
+    assert_eq!(
+        get(&again, "cavitation").as_string().as_deref(),
+        Some("reynolds")
+    );
+
+    // The worker's object goes through Charts.setLive unchanged (serde both ways).
+    let mut charts = web::Charts::new();
+    charts.set_live(again).unwrap();
+    assert_eq!(charts.board().live().unwrap().grid, [36, 9]);
+    assert!(charts
+        .set_live(wasm_bindgen::JsValue::from_str("junk"))
+        .is_err());
+    assert!(charts.set_options(2.0, "J2").is_ok());
+    assert_eq!(charts.board().bearing, 1);
+    assert!(charts.set_options(2.0, "J7").is_err());
+    assert!(charts.set_options(-1.0, "J2").is_err());
+    let r = js_sys::Array::from(&charts.readouts().unwrap());
+    assert!(r.length() >= 12);
+    assert!(charts.csv("mr").is_empty(), "nothing drawn yet");
+}
+
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen_test]
+fn charts_decode_the_database_and_reject_corrupt_files() {
+    use rotorlab::database::{Database, DatabaseMeta};
+    let mut s = web::LiveSession::create("half-sommerfeld", 36, 9).unwrap();
+    let names = s.rig().system.names.clone();
+    let mut db = Database::new(DatabaseMeta::new(7, names), vec![0.0, 30.0], vec![3000.0]).unwrap();
+    let a = s.solve_point(0.0, 3000.0).unwrap();
+    let b = s.solve_point(30.0, 3000.0).unwrap();
+    db.set_state(0, 0, a.to_record(1.5)).unwrap();
+    db.set_state(1, 0, b.to_record(1.5)).unwrap();
+    let bytes = db.to_bytes();
+    let mut charts = web::Charts::new();
+    assert!(!charts.has_database());
+    let summary = charts.load_database(&bytes).unwrap();
+    assert_eq!(get(&summary, "converged_fraction").as_f64(), Some(1.0));
+    assert!(charts.has_database());
+    let mut bad = bytes.clone();
+    bad[bytes.len() - 3] ^= 0x55;
+    assert!(charts.load_database(&bad).is_err());
+    assert!(charts.load_database(&bytes[..bytes.len() / 2]).is_err());
+    assert!(charts.has_database(), "a bad file keeps the previous table");
+    charts.board_mut().set_live(b.clone());
+    let mr = charts.board().mr_chart();
+    assert_eq!(mr.series[3].points.len(), 2);
+    assert!(rel(mr.series[3].points[1].1, b.bearings[3].m_r(1.5)) < 1e-12);
+}
+
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen_test]
+fn url_state_is_validated() {
+    let v = web::state::parse_query("?F=99&rpm=4000&bearing=J1").unwrap();
+    let st = get(&v, "state");
+    assert_eq!(get(&st, "load_n").as_f64(), Some(12.5));
+    assert_eq!(get(&st, "speed_rpm").as_f64(), Some(4000.0));
+    assert_eq!(get(&st, "bearing").as_string().as_deref(), Some("J1"));
+    assert_eq!(js_sys::Array::from(&get(&v, "notices")).length(), 1);
+    let q = web::state::state_query(st).unwrap();
+    assert!(q.starts_with("F=12.5&rpm=4000&"), "{q}");
+    let grids = js_sys::Array::from(&web::state::live_grids().unwrap());
+    assert_eq!(grids.length() as usize, web::LIVE_GRIDS.len());
+}

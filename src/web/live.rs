@@ -343,3 +343,32 @@ impl LiveSession {
         Ok(serde_wasm_bindgen::to_value(&s)?)
     }
 }
+
+impl LiveState {
+    /// The state as a database record (M_r at `lambda`), e.g. to build a small database
+    /// from live solves in tests.
+    pub fn to_record(&self, lambda: f64) -> crate::database::StateRecord {
+        crate::database::StateRecord {
+            converged: self.converged,
+            iterations: self.iterations as u32,
+            residual: self.residual_rel,
+            bearings: self
+                .bearings
+                .iter()
+                .map(|b| crate::database::BearingRecord {
+                    k: b.k,
+                    c: b.c,
+                    eps: b.eccentricity,
+                    phi: b.attitude_rad,
+                    gamma: b.inclination_rad,
+                    alpha: b.inclination_azimuth_rad,
+                    q_r: b.q_r,
+                    m_r: b.m_r(lambda),
+                    p_max: b.p_max_pa,
+                    h_min: b.h_min_m,
+                    converged: true,
+                })
+                .collect(),
+        }
+    }
+}

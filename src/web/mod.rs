@@ -8,6 +8,8 @@ pub mod canvas;
 pub mod charts;
 pub mod live;
 pub mod state;
+#[cfg(test)]
+mod tests;
 
 pub use canvas::Charts;
 pub use charts::{Board, ChartData, DatabaseSummary, Readout, CHART_IDS};

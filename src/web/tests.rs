@@ -1,0 +1,286 @@
+//! Native tests of the page's plain-Rust parts (the wasm twins are in tests/web.rs).
+
+use super::charts::{fmt3, Board, ChartData, CHART_IDS};
+use super::live::{LiveSession, LiveState, LIVE_GRIDS};
+use super::state::PageState;
+use crate::database::{Database, DatabaseMeta};
+use crate::equilibrium::{PointOptions, Rig};
+use crate::film::Grid;
+
+fn session() -> LiveSession {
+    LiveSession::create("half-sommerfeld", 48, 11).expect("default session")
+}
+
+/// A 2 × 2 database (loads 0, 30 N × speeds 2000, 4000 rpm) from live solves.
+fn small_database(s: &mut LiveSession) -> (Database, Vec<LiveState>) {
+    let names = s.rig().system.names.clone();
+    let mut db = Database::new(
+        DatabaseMeta::new(1, names),
+        vec![0.0, 30.0],
+        vec![2000.0, 4000.0],
+    )
+    .unwrap();
+    let mut states = Vec::new();
+    for (j, w) in [2000.0, 4000.0].into_iter().enumerate() {
+        for (i, f) in [0.0, 30.0].into_iter().enumerate() {
+            let st = s.solve_point(f, w).unwrap();
+            db.set_state(i, j, st.to_record(1.5)).unwrap();
+            states.push(st);
+        }
+    }
+    (db, states)
+}
+
+#[test]
+fn live_state_matches_the_rig_solve() {
+    // The session's numbers are the equilibrium module's, converted without loss.
+    let mut s = session();
+    let live = s.solve_point(12.5, 3000.0).unwrap();
+    let rig = Rig::new(
+        crate::rotor::RotorModel::default_rig(),
+        Some(Grid::new(48, 11)),
+    )
+    .unwrap();
+    let mut films = rig.films(3000.0).unwrap();
+    let opts = PointOptions {
+        pressure_field: true,
+        ..PointOptions::default()
+    };
+    let direct = rig.solve(&mut films, 12.5, 3000.0, None, &opts).unwrap();
+    assert!(!live.warm);
+    assert_eq!(live.bearings.len(), 4);
+    assert_eq!(live.grid, [48, 11]);
+    for (a, b) in live.bearings.iter().zip(&direct.bearings) {
+        assert_eq!(a.eccentricity, b.eccentricity);
+        assert_eq!(a.k, b.k);
+        assert_eq!(a.pressure_pa.len(), 48 * 11);
+        // ξ, η back to ε, φ exactly (up to rounding)
+        assert!((a.xi.hypot(a.eta) - b.eccentricity).abs() < 1e-12);
+        assert!((a.eta.atan2(a.xi) - b.attitude_rad).abs() < 1e-12);
+        // k_x, k_y back to q_r = (L/2C) tan γ = ½ |(k_x, k_y)|
+        assert!((0.5 * a.kx.hypot(a.ky) - b.q_r).abs() < 1e-12 * (1.0 + b.q_r));
+        // h_min from the state's geometry equals the film solver's (same eq. 7 minimum)
+        let h_geo = 1.0 - (a.xi + 0.5 * a.kx).hypot(a.eta + 0.5 * a.ky);
+        let h_geo2 = 1.0 - (a.xi - 0.5 * a.kx).hypot(a.eta - 0.5 * a.ky);
+        assert!((h_geo.min(h_geo2) * a.clearance_m - a.h_min_m).abs() < 1e-12);
+    }
+    assert_eq!(live.node_z_m.len(), direct.deflection.len());
+}
+
+#[test]
+fn warm_start_and_reconfiguration() {
+    let mut s = session();
+    let a = s.solve_point(0.0, 3000.0).unwrap();
+    let b = s.solve_point(25.0, 3000.0).unwrap();
+    assert!(!a.warm && b.warm);
+    // The end load pushes J4 deeper into its clearance and unloads J3 (docs/rig.md).
+    assert!(b.bearings[3].eccentricity > 2.0 * a.bearings[3].eccentricity);
+    assert!(b.bearings[2].eccentricity < a.bearings[2].eccentricity);
+    // Same configuration: no rebuild, warm start kept.
+    assert!(!s.reconfigure("half-sommerfeld", 48, 11).unwrap());
+    assert!(s.has_warm_start());
+    // Another grid or cavitation model: rebuilt, cold again.
+    assert!(s.reconfigure("reynolds", 48, 11).unwrap());
+    assert!(!s.has_warm_start());
+    let c = s.solve_point(25.0, 3000.0).unwrap();
+    assert!(!c.warm);
+    assert_eq!(c.cavitation, "reynolds");
+    assert!(s.reconfigure("reynolds", 36, 9).unwrap());
+    assert_eq!(s.solve_point(25.0, 3000.0).unwrap().grid, [36, 9]);
+}
+
+#[test]
+fn bad_requests_are_errors_and_keep_the_warm_start() {
+    let mut s = session();
+    s.solve_point(10.0, 3000.0).unwrap();
+    for (f, w) in [
+        (-1.0, 3000.0),
+        (31.0, 3000.0),
+        (10.0, 500.0),
+        (f64::NAN, 3000.0),
+    ] {
+        let e = s.solve_point(f, w).unwrap_err();
+        assert!(e.to_string().contains("outside"), "{e}");
+    }
+    assert!(s.has_warm_start());
+    assert!(LiveSession::create("gumbel", 48, 11).is_err());
+    assert!(LiveSession::create("half-sommerfeld", 50, 11).is_err());
+    assert!(s.reconfigure("half-sommerfeld", 7, 7).is_err());
+}
+
+#[test]
+fn every_live_grid_solves() {
+    for (nt, nz) in LIVE_GRIDS {
+        let mut s = LiveSession::create("half-sommerfeld", nt, nz).unwrap();
+        let st = s.solve_point(12.5, 3000.0).unwrap();
+        assert_eq!(st.bearings[0].pressure_pa.len(), nt * nz);
+    }
+}
+
+#[test]
+fn pressure_map_is_the_solver_field_transposed_and_closed() {
+    let mut s = session();
+    let live = s.solve_point(20.0, 3000.0).unwrap();
+    let mut board = Board::new();
+    assert!(
+        board.chart("pressure").is_none(),
+        "nothing before a live state"
+    );
+    board.set_live(live.clone());
+    board.bearing = 3;
+    let p = board.pressure_map().unwrap();
+    let b = &live.bearings[3];
+    let (nt, nz) = (48, 11);
+    assert_eq!(p.theta_deg.len(), nt + 1);
+    assert_eq!(p.theta_deg[nt], 360.0);
+    assert_eq!(p.z.len(), nz);
+    assert!((p.z[0] + b.length_m * 500.0).abs() < 1e-12);
+    let scale = if p.value_unit == "MPa" { 1e-6 } else { 1e-3 };
+    for j in 0..nz {
+        for i in 0..=nt {
+            assert_eq!(
+                p.values[j * (nt + 1) + i],
+                b.pressure_pa[(i % nt) * nz + j] * scale
+            );
+        }
+    }
+    // The map's maximum is the solver's p_max on the grid (the solver may refine it
+    // between nodes, never below the grid maximum).
+    let grid_max = p.values.iter().cloned().fold(0.0, f64::max) / scale;
+    assert!(grid_max <= b.p_max_pa * (1.0 + 1e-12) && grid_max > 0.9 * b.p_max_pa);
+}
+
+#[test]
+fn film_thickness_curves_reach_h_min() {
+    let mut s = session();
+    let mut board = Board::new();
+    board.set_live(s.solve_point(25.0, 2000.0).unwrap());
+    for b in 0..4 {
+        board.bearing = b;
+        let f = board.film_thickness().unwrap();
+        let h_min = f.h_min.as_ref().unwrap().value;
+        let lowest = f
+            .stations
+            .iter()
+            .flat_map(|s| s.h.iter().cloned())
+            .fold(f64::INFINITY, f64::min);
+        // 181 samples over 360°: the sampled minimum lies within the curvature error
+        // C·|a|·(1 − cos 1°) ≈ 45 µm · 1.5e-4 of the exact one, and never below it.
+        assert!(lowest >= h_min - 1e-9, "{lowest} < {h_min}");
+        assert!(lowest - h_min < 0.01, "{lowest} vs {h_min} µm");
+    }
+}
+
+#[test]
+fn database_charts_follow_the_database_and_mark_the_live_point() {
+    let mut s = session();
+    let (db, states) = small_database(&mut s);
+    let mut board = Board::new();
+    let summary = board.load_database(&db.to_bytes()).unwrap();
+    assert_eq!(summary.loads, [0.0, 30.0, 2.0]);
+    assert_eq!(summary.converged_fraction, 1.0);
+    // live point exactly on a database node: the curves pass through the marker
+    board.set_live(states[1].clone()); // F = 30 N, 2000 rpm
+    board.lambda = 3.0;
+    let mr = board.mr_chart();
+    assert_eq!(mr.series.len(), 4);
+    for (b, series) in mr.series.iter().enumerate() {
+        let lb = &states[1].bearings[b];
+        let expect = lb.eccentricity.hypot(3.0 * lb.q_r);
+        assert_eq!(series.points[1], (30.0, expect));
+        assert_eq!(mr.markers[b].y, expect);
+    }
+    let trk = board.trace_chart();
+    assert!(trk.log_y);
+    let ratio = board.ratio_chart();
+    let b4 = &states[1].bearings;
+    let r42 = b4[3].trace_k() / b4[1].trace_k();
+    assert!((ratio.series[0].points[1].1 - r42).abs() < 1e-12 * r42);
+    assert!((ratio.markers[0].y - r42).abs() < 1e-12 * r42);
+    let k = board.coefficient_chart(false);
+    assert_eq!(k.series.len(), 4);
+    assert!((k.series[1].points[1].1 - b4[3].k[0][1] * 1e-6).abs() < 1e-9);
+    // at 3000 rpm (between the nodes) the curves are the bilinear mean of the two columns
+    let mut mid = states[1].clone();
+    mid.speed_rpm = 3000.0;
+    board.set_live(mid);
+    let c = board.coefficient_chart(true);
+    let want = 0.5 * (states[1].bearings[3].c[1][1] + states[3].bearings[3].c[1][1]) * 1e-3;
+    assert!((c.series[3].points[1].1 - want).abs() < 1e-9 * want.abs());
+    // every chart id except the dynamics ones has data; CSV non-empty
+    for id in CHART_IDS {
+        let d = board.chart(id);
+        if ["campbell", "modes", "participation"].contains(&id) {
+            assert!(d.is_none());
+        } else {
+            let d = d.unwrap_or_else(|| panic!("{id}"));
+            assert!(d.to_csv().lines().count() > 2, "{id}");
+            if id == "rotor" {
+                assert!(matches!(d, ChartData::Rotor(_)));
+            }
+        }
+    }
+    let keys: Vec<String> = board.readouts().into_iter().map(|r| r.key).collect();
+    for k in ["eps", "m_r", "p_max", "h_min", "ratio_J4_J2", "ratio_J4_J3"] {
+        assert!(keys.iter().any(|x| x == k), "{k} in {keys:?}");
+    }
+}
+
+#[test]
+fn corrupt_database_is_an_error_and_keeps_the_previous_table() {
+    let mut s = session();
+    let (db, states) = small_database(&mut s);
+    let mut board = Board::new();
+    let mut bytes = db.to_bytes();
+    board.load_database(&bytes).unwrap();
+    let n = bytes.len();
+    bytes[n / 2] ^= 0xff;
+    assert!(board.load_database(&bytes).is_err());
+    assert!(board.load_database(b"not a database").is_err());
+    assert!(board.load_database(&[]).is_err());
+    assert!(board.has_database());
+    board.set_live(states[0].clone());
+    assert_eq!(board.mr_chart().series[0].points.len(), 2);
+    // without a database the charts have only the live markers
+    let mut empty = Board::new();
+    empty.set_live(states[0].clone());
+    let mr = empty.mr_chart();
+    assert!(mr.series.iter().all(|s| s.points.is_empty()));
+    assert_eq!(mr.markers.len(), 4);
+}
+
+#[test]
+fn the_url_state_round_trips_and_rejects_bad_values() {
+    let d = PageState::default();
+    let p = PageState::parse_query("");
+    assert_eq!(p.state, d);
+    assert!(p.notices.is_empty());
+    let s = PageState {
+        load_n: 25.0,
+        speed_rpm: 6150.0,
+        lambda: 2.5,
+        bearing: "J2".into(),
+        cavitation: "reynolds".into(),
+        grid: [72, 15],
+    };
+    let back = PageState::parse_query(&format!("?{}", s.to_query()));
+    assert_eq!(back.state, s);
+    assert!(back.notices.is_empty());
+    let bad = PageState::parse_query("F=31&rpm=abc&lambda=0&bearing=J9&cav=x&grid=72x16&foo=1&F");
+    assert_eq!(bad.state, d);
+    assert_eq!(bad.notices.len(), 8, "{:?}", bad.notices);
+    // escapes, a lone % and multi-byte text never panic
+    let e = PageState::parse_query("bearing=J%32&F=1%&rpm=%E2%82%AC&lambda=%zz");
+    assert_eq!(e.state.bearing, "J2");
+    assert_eq!(e.notices.len(), 3);
+    assert_eq!(PageState::parse_query("F=7.5").state.load_n, 7.5);
+}
+
+#[test]
+fn three_significant_digits() {
+    assert_eq!(fmt3(0.0), "0");
+    assert_eq!(fmt3(12.345), "12.3");
+    assert_eq!(fmt3(0.012345), "0.0123");
+    assert_eq!(fmt3(1234.5), "1234");
+    assert_eq!(fmt3(f64::NAN), "–");
+}
