@@ -171,6 +171,18 @@ try {
   check('slider move → redraw measured', p.redrawMs.length >= 16,
     `median ${perfOut.redrawMedianMs.toFixed(0)} ms (solve ${perfOut.solveMedianMs.toFixed(0)} ms, draw ${perfOut.drawMedianMs.toFixed(0)} ms), max ${perfOut.redrawMaxMs.toFixed(0)} ms, n = ${p.redrawMs.length} (goal ≤ 100 ms)`);
 
+  // the same at the database's 72 × 15 film grid (reported, the default live grid is 48 × 11)
+  await page.selectOption('#grid', '72x15');
+  await page.waitForFunction(() => /72×15/.test(document.querySelector('#readouts dd[data-key="grid"]')?.textContent || ''), null, { timeout: 20000 });
+  await page.evaluate(() => { for (const k of ['redrawMs', 'solveMs', 'drawMs']) window.rotorlabPerf[k].length = 0; });
+  for (let i = 0; i < 10; i++) await moveSlider(page, i % 2 ? 'speed' : 'load', i % 2 ? 3000 + 100 * i : 5 + i);
+  const p72 = await page.evaluate(() => window.rotorlabPerf);
+  perfOut.redrawMedianMs72 = median(p72.redrawMs);
+  perfOut.solveMedianMs72 = median(p72.solveMs);
+  console.log(`info 72×15 grid: slider → redraw median ${perfOut.redrawMedianMs72.toFixed(0)} ms (solve ${perfOut.solveMedianMs72.toFixed(0)} ms)`);
+  await page.selectOption('#grid', '48x11');
+  await page.waitForFunction(() => /48×11/.test(document.querySelector('#readouts dd[data-key="grid"]')?.textContent || ''), null, { timeout: 20000 });
+
   // a fast drag: 30 inputs without waiting — stale requests are dropped, the last one wins
   const resultsBefore = p.results;
   await page.evaluate(() => {
@@ -241,6 +253,12 @@ try {
   await moveSlider(page, 'load', 20);
   const cd = await page.evaluate(canvasSummary);
   check('live solve still works without the database', cd.pressure.hash !== cc.pressure.hash);
+  await page.evaluate(() => { for (const k of ['redrawMs', 'solveMs', 'drawMs']) window.rotorlabPerf[k].length = 0; });
+  for (let i = 0; i < 8; i++) await moveSlider(page, i % 2 ? 'speed' : 'load', i % 2 ? 3000 + 100 * i : 5 + i);
+  const p2 = await page.evaluate(() => window.rotorlabPerf);
+  perfOut.redrawMedianMsDpr2 = median(p2.redrawMs);
+  perfOut.drawMedianMsDpr2 = median(p2.drawMs);
+  console.log(`info devicePixelRatio 2 (no database): slider → redraw median ${perfOut.redrawMedianMsDpr2.toFixed(0)} ms (draw ${perfOut.drawMedianMsDpr2.toFixed(0)} ms)`);
   await page.screenshot({ path: path.join(outDir, 'page-corrupt-db.png'), fullPage: false });
   check('no console errors (corrupted database run)', log.errors.length === 0, log.errors.join(' | '));
 } catch (err) {
