@@ -1,13 +1,15 @@
 // Glue only: wire the controls, the solver worker, the database fetch and the canvases to the
 // Rust/wasm side (src/web/). Chart data, drawing, hover texts, CSV, URL validation: all Rust.
-import init, { version, Charts, parseQuery, stateQuery, liveGrids } from './pkg/rotorlab.js';
+import init, { version, Charts, parseQuery, stateQuery, liveGrids, lastPanic } from './pkg/rotorlab.js';
 
 const $ = (id) => document.getElementById(id);
 const LIVE_CHARTS = ['pressure', 'film', 'rotor', 'mr', 'k', 'c', 'trk', 'ratio'];
 const DB_CHARTS = ['mr', 'k', 'c', 'trk', 'ratio'];
 
 // Measurements read by the browser test (tests/e2e) and shown nowhere else.
-const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0 };
+const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0, workerRestarts: 0 };
+// The browser test's hook for the panic path (a deliberate Rust panic in the worker).
+window.rotorlabDebug = { panicWorker: () => worker.postMessage({ type: 'debug-panic' }) };
 window.rotorlabPerf = perf;
 
 // --- banners ---------------------------------------------------------------------------------
@@ -101,6 +103,13 @@ function draw(ids) {
         if (perf.firstPlotMs === null) perf.firstPlotMs = performance.now();
       }
     } catch (err) {
+      if (err instanceof WebAssembly.RuntimeError) {
+        // a Rust panic on the main thread: its message, and the advice that helps
+        let msg = String(err);
+        try { msg = lastPanic() || msg; } catch { /* the instance is gone */ }
+        setBanner('panic', `The chart code crashed (Rust panic): ${msg}. Reload the page to continue.`);
+        return;
+      }
       setBanner(`draw-${id}`, `Chart “${id}” could not be drawn: ${err}`);
     }
   }
@@ -236,6 +245,7 @@ function onWorkerMessage(e) {
     if (m.panic) {
       worker.terminate();
       startWorker();
+      perf.workerRestarts += 1;
     }
   }
   if (queued) {

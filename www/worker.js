@@ -6,7 +6,7 @@
 //      {type: 'error', id, message, panic}.
 // Only the newest pending request is solved: requests that arrive while a solve runs replace
 // each other, the stale ones are dropped (the page also keeps at most one in flight).
-import init, { LiveSession } from './pkg/rotorlab.js';
+import init, { LiveSession, debugPanic, lastPanic } from './pkg/rotorlab.js';
 
 let session = null;
 let pending = null;
@@ -17,6 +17,15 @@ const ready = init();
 ready.then(() => postMessage({ type: 'ready' }), (err) => {
   postMessage({ type: 'error', id: -1, message: `the solver could not start: ${err}`, panic: true });
 });
+
+// The Rust panic message (kept by the panic hook) instead of the bare "unreachable".
+function panicMessage(err) {
+  try {
+    return lastPanic() || String(err);
+  } catch {
+    return String(err);
+  }
+}
 
 function schedule() {
   if (!scheduled) {
@@ -48,15 +57,25 @@ async function run() {
     // can no longer be trusted, so this worker stops and the page starts a fresh one.
     const panic = err instanceof WebAssembly.RuntimeError;
     if (panic) poisoned = true;
-    postMessage({ type: 'error', id: req.id, message: String(err && err.message ? err.message : err), panic });
+    postMessage({ type: 'error', id: req.id, message: panic ? panicMessage(err) : String(err && err.message ? err.message : err), panic });
     if (panic) close();
   }
   if (pending) schedule();
 }
 
-onmessage = (e) => {
+onmessage = async (e) => {
   if (e.data && e.data.type === 'solve') {
     pending = e.data;
     schedule();
+  } else if (e.data && e.data.type === 'debug-panic') {
+    // the browser test's panic path (see debugPanic in src/web/live.rs)
+    await ready;
+    try {
+      debugPanic();
+    } catch (err) {
+      poisoned = true;
+      postMessage({ type: 'error', id: -1, message: panicMessage(err), panic: err instanceof WebAssembly.RuntimeError });
+      close();
+    }
   }
 };

@@ -372,3 +372,10 @@ impl LiveState {
         }
     }
 }
+
+/// Panics on purpose: the page's browser test calls it in the worker to check that a Rust
+/// panic becomes a banner and a fresh worker (console_error_panic_hook logs the message).
+#[wasm_bindgen(js_name = debugPanic)]
+pub fn debug_panic() {
+    panic!("deliberate panic requested by the page's error-path test");
+}

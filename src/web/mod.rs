@@ -20,7 +20,31 @@ pub use state::{PageState, ParsedState};
 /// message (the page turns it into a banner).
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            console_error_panic_hook::hook(info);
+            let text = info.to_string();
+            LAST_PANIC.with(|p| {
+                if let Ok(mut p) = p.try_borrow_mut() {
+                    *p = Some(text);
+                }
+            });
+        }));
+    });
+}
+
+thread_local! {
+    /// The message of the last Rust panic, for the page's banner ([`last_panic`]).
+    static LAST_PANIC: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// The message of the last Rust panic in this module instance, if any. A panic aborts the
+/// call with a `WebAssembly.RuntimeError` ("unreachable"); the page then asks this for the
+/// real message before it discards the instance.
+#[wasm_bindgen(js_name = lastPanic)]
+pub fn last_panic() -> Option<String> {
+    LAST_PANIC.with(|p| p.try_borrow().ok().and_then(|p| p.clone()))
 }
 
 /// The crate version.

@@ -223,6 +223,35 @@ try {
   check('no console errors', log.errors.length === 0, log.errors.join(' | '));
   check('no request to another origin', log.foreign.length === 0, log.foreign.join(' '));
 
+  // a point the solver rejects (load beyond the slider's range, forced): error banner, the
+  // charts keep the last converged state, the next valid move solves again
+  const ce0 = await page.evaluate(canvasSummary);
+  const results0 = await page.evaluate(() => window.rotorlabPerf.results);
+  await page.evaluate(() => {
+    const el = document.getElementById('load');
+    el.max = '100';
+    el.value = '60';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.waitForSelector('[data-kind="solver"]', { timeout: 20000 });
+  const solverBanner = await page.textContent('[data-kind="solver"]');
+  const ce1 = await page.evaluate(canvasSummary);
+  check('a rejected point → banner, last converged state kept', /did not solve/.test(solverBanner) && ce1.pressure.hash === ce0.pressure.hash
+    && (await page.evaluate(() => window.rotorlabPerf.results)) === results0, solverBanner.trim());
+  await page.evaluate(() => { document.getElementById('load').max = '30'; });
+  await moveSlider(page, 'load', 18);
+  check('the next valid move solves and clears the banner', (await page.$('[data-kind="solver"]')) === null);
+
+  // a Rust panic in the worker → banner, a fresh worker, the page keeps working
+  await page.evaluate(() => window.rotorlabDebug.panicWorker());
+  await page.waitForSelector('[data-kind="solver"]', { timeout: 20000 });
+  const panicBanner = await page.textContent('[data-kind="solver"]');
+  check('a Rust panic → banner with its message', /panic/i.test(panicBanner) && /deliberate panic/.test(panicBanner), panicBanner.trim());
+  await moveSlider(page, 'load', 22);
+  const cp = await page.evaluate(canvasSummary);
+  check('after the panic a fresh worker solves again', (await page.evaluate(() => window.rotorlabPerf.workerRestarts)) === 1
+    && cp.pressure.hash !== ce1.pressure.hash && (await page.$('[data-kind="solver"]')) === null);
+
   // invalid URL values → defaults + notice
   await page.goto(`${url}?F=99&rpm=abc&bearing=J2&grid=7x7`, { waitUntil: 'load' });
   await page.waitForSelector('[data-kind="url"]', { timeout: 15000 });
