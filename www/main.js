@@ -5,9 +5,12 @@ import init, { version, Charts, parseQuery, stateQuery, liveGrids, lastPanic } f
 const $ = (id) => document.getElementById(id);
 const LIVE_CHARTS = ['pressure', 'film', 'rotor', 'mr', 'k', 'c', 'trk', 'ratio'];
 const DB_CHARTS = ['mr', 'k', 'c', 'trk', 'ratio'];
+const DYN_CHARTS = ['campbell', 'modes', 'participation'];
+// The Campbell sweep: the database's speed range.
+const DYN_SWEEP = { speedMin: 1000, speedMax: 8000, nSpeeds: 36 };
 
 // Measurements read by the browser test (tests/e2e) and shown nowhere else.
-const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0, workerRestarts: 0 };
+const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0, workerRestarts: 0, dynAvailable: null, dynMs: [], dynResults: 0 };
 // The browser test's hook for the panic path (a deliberate Rust panic in the worker).
 window.rotorlabDebug = { panicWorker: () => worker.postMessage({ type: 'debug-panic' }) };
 window.rotorlabPerf = perf;
@@ -255,6 +258,84 @@ function onWorkerMessage(e) {
   }
 }
 
+// --- the dynamics worker (charts 5–7) ---------------------------------------------------------
+// Started once the database is here (it needs it); left out cleanly when this build has no
+// DynamicsSession.
+let dyn = null;
+let dynReady = false;
+let dynBytes = null;
+let dynInFlight = false;
+let dynQueued = null;
+
+function startDynamics(bytes) {
+  dynBytes = bytes;
+  dyn = new Worker(new URL('./dyn-worker.js', import.meta.url), { type: 'module' });
+  dyn.onmessage = onDynMessage;
+  dyn.onerror = (e) => {
+    e.preventDefault();
+    setBanner('dynamics', `The dynamics worker failed: ${e.message || 'unknown error'}. Charts 5–7 keep their last state.`);
+  };
+}
+
+function requestDynamics() {
+  if (!dynReady) return;
+  const req = { type: 'campbell', id: nextId++, load: state.load_n, ...DYN_SWEEP };
+  if (dynInFlight) dynQueued = req;
+  else { dynInFlight = true; dyn.postMessage(req); }
+}
+
+function showCriticals(list) {
+  const ul = $('criticals');
+  ul.replaceChildren();
+  for (const c of list || []) {
+    const li = document.createElement('li');
+    li.textContent = `${c.label} (${c.whirl}): ${Math.round(c.speed_rpm)} rpm, ${c.freq_hz.toFixed(1)} Hz`;
+    ul.append(li);
+  }
+}
+
+function onDynMessage(e) {
+  const m = e.data;
+  if (m.type === 'available') {
+    perf.dynAvailable = m.available;
+    if (!m.available) { dyn.terminate(); dyn = null; return; }
+    $('panel-dyn').hidden = false;
+    $('dyn-status').textContent = 'building the reduced rotor model…';
+    dyn.postMessage({ type: 'init', bytes: dynBytes.buffer }, [dynBytes.buffer]);
+    dynBytes = null;
+    return;
+  }
+  if (m.type === 'ready') {
+    dynReady = true;
+    requestDynamics();
+    return;
+  }
+  dynInFlight = false;
+  if (m.type === 'result') {
+    perf.dynResults += 1;
+    perf.dynMs.push(m.ms);
+    try {
+      charts.setDynamics(m.result);
+      draw(DYN_CHARTS);
+      showCriticals(m.result.critical_speeds);
+      clearBanner('dynamics');
+      $('dyn-status').textContent = `Campbell sweep ${DYN_SWEEP.speedMin}–${DYN_SWEEP.speedMax} rpm ` +
+        `(${DYN_SWEEP.nSpeeds} speeds) at F = ${Number(m.load).toFixed(1)} N, computed in ${m.ms.toFixed(0)} ms`;
+    } catch (err) {
+      setBanner('dynamics', `The dynamics result could not be shown: ${err}`);
+    }
+  } else if (m.type === 'error') {
+    setBanner('dynamics', `The Campbell diagram could not be computed: ${m.message}. Charts 5–7 keep their last state.`);
+    $('dyn-status').textContent = 'not available for this load';
+  }
+  if (dynQueued) {
+    const next = dynQueued;
+    dynQueued = null;
+    dynInFlight = true;
+    dyn.postMessage(next);
+  }
+}
+
 // --- the database ----------------------------------------------------------------------------
 async function loadDatabase() {
   const bar = $('db-progress');
@@ -282,12 +363,13 @@ async function loadDatabase() {
     status.textContent = `${s.loads[2]} loads × ${s.speeds[2]} speeds, ` +
       `${(100 * s.converged_fraction).toFixed(0)} % converged`;
     draw(DB_CHARTS);
+    startDynamics(bytes);
   } catch (err) {
     bar.value = 0;
     status.textContent = 'not available';
     status.className = 'bad';
     setBanner('database', `The coefficient database (data/default-rig.rldb) could not be loaded: ` +
-      `${err.message || err}. The live solve still works; charts 3–4 show the live point only.`);
+      `${err.message || err}. The live solve still works; charts 3–4 show the live point only, charts 5–7 need it.`);
   }
 }
 
@@ -308,6 +390,7 @@ function onInput(e) {
     }
   }
   if (needsSolve) requestSolve(e ? t : undefined);
+  if (before.load_n !== state.load_n) requestDynamics();
 }
 
 for (const id of ['load', 'speed', 'lambda']) $(id).addEventListener('input', onInput);
@@ -319,7 +402,7 @@ for (const b of document.querySelectorAll('.presets button')) {
     onInput(e);
   });
 }
-window.addEventListener('resize', () => { draw(LIVE_CHARTS); });
+window.addEventListener('resize', () => { draw([...LIVE_CHARTS, ...DYN_CHARTS]); });
 
 showControls();
 applyOptions();

@@ -105,6 +105,7 @@ async function moveSlider(page, id, value) {
 }
 
 const LIVE = ['pressure', 'film', 'rotor', 'mr', 'k', 'c', 'trk', 'ratio'];
+const DYN = ['campbell', 'modes', 'participation'];
 const { server, url } = await startServer();
 const origin = new URL(url).origin;
 const perfOut = {};
@@ -144,11 +145,35 @@ try {
   const r0 = await page.evaluate(readouts);
   check('readouts shown', r0.eps && r0.m_r && r0.p_max, JSON.stringify(r0));
 
+  // charts 5–7: only when this build has DynamicsSession (otherwise the panel stays hidden)
+  await page.waitForFunction(() => window.rotorlabPerf.dynAvailable !== null, null, { timeout: 30000 });
+  const dynAvailable = await page.evaluate(() => window.rotorlabPerf.dynAvailable);
+  let d0 = null;
+  if (dynAvailable) {
+    await page.waitForFunction(() => window.rotorlabPerf.dynResults >= 1, null, { timeout: 120000 });
+    d0 = await page.evaluate(canvasSummary);
+    for (const id of DYN) check(`canvas ${id} has content`, d0[id] && d0[id].ink > 0.01, d0[id] ? `${(100 * d0[id].ink).toFixed(1)} % ink` : 'not drawn');
+    const crit = await page.textContent('#criticals');
+    check('critical speeds listed', /rpm/.test(crit), crit);
+  } else {
+    check('without DynamicsSession charts 5–7 are left out', await page.evaluate(() => document.getElementById('panel-dyn').hidden));
+    console.log('info: this build has no DynamicsSession: charts 5–7 left out');
+  }
+
+  const dynBefore = await page.evaluate(() => window.rotorlabPerf.dynResults);
   await moveSlider(page, 'load', 25);
   const c1 = await page.evaluate(canvasSummary);
   const r1 = await page.evaluate(readouts);
   for (const id of LIVE) check(`canvas ${id} changes with the load`, c1[id] && c1[id].hash !== c0[id].hash);
   check('readouts change with the load', r1.eps !== r0.eps && r1.load !== r0.load, `ε ${r0.eps} → ${r1.eps}, p_max ${r0.p_max} → ${r1.p_max}`);
+  if (dynAvailable) {
+    await page.waitForFunction((b) => window.rotorlabPerf.dynResults > b, dynBefore, { timeout: 120000 });
+    const d1 = await page.evaluate(canvasSummary);
+    for (const id of DYN) check(`canvas ${id} changes with the load`, d1[id] && d1[id].hash !== d0[id].hash);
+    const dm = await page.evaluate(() => window.rotorlabPerf.dynMs);
+    perfOut.campbellMs = median(dm);
+    console.log(`info Campbell sweep (${dm.length}): median ${perfOut.campbellMs.toFixed(0)} ms`);
+  }
 
   await moveSlider(page, 'speed', 6000);
   const c2 = await page.evaluate(canvasSummary);
