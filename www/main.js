@@ -362,6 +362,11 @@ async function loadDatabase() {
     const s = charts.loadDatabase(bytes);
     status.textContent = `${s.loads[2]} loads × ${s.speeds[2]} speeds, ` +
       `${(100 * s.converged_fraction).toFixed(0)} % converged`;
+    if (s.lambda_rms) {
+      $('lambda-rms').textContent = `λ_RMS = ${s.lambda_rms.toFixed(2)}`;
+      $('lambda-rms').hidden = false;
+      $('lambda-rms').dataset.value = s.lambda_rms.toFixed(1);
+    }
     draw(DB_CHARTS);
     startDynamics(bytes);
   } catch (err) {
@@ -395,6 +400,10 @@ function onInput(e) {
 
 for (const id of ['load', 'speed', 'lambda']) $(id).addEventListener('input', onInput);
 for (const id of ['bearing', 'cavitation', 'grid']) $(id).addEventListener('change', onInput);
+$('lambda-rms').addEventListener('click', (e) => {
+  $('lambda').value = $('lambda-rms').dataset.value;
+  onInput(e);
+});
 for (const b of document.querySelectorAll('.presets button')) {
   b.addEventListener('click', (e) => {
     $('load').value = b.dataset.load;

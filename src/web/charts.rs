@@ -77,6 +77,9 @@ pub struct DatabaseSummary {
     pub converged_fraction: f64,
     /// The builder's description.
     pub description: String,
+    /// λ_RMS = √(Σ ε² / Σ q_r²) over the valid entries: the λ for which both terms of M_r
+    /// weigh the same over the database (`None` if undefined, e.g. no inclination at all).
+    pub lambda_rms: Option<f64>,
 }
 
 /// Geometry of the default rig the sketch needs (from the model, not the solve).
@@ -199,6 +202,7 @@ impl Board {
             lambda: db.meta().lambda,
             converged_fraction: db.converged_fraction(),
             description: db.meta().description.clone(),
+            lambda_rms: crate::database::lambda_rms(&db.lambda_clusters()).ok(),
         };
         self.db_lambda = db.meta().lambda;
         self.table = Some(table);

@@ -136,6 +136,8 @@ try {
   check('database loaded with a progress bar at 100 %',
     (await page.evaluate(() => document.getElementById('db-progress').value)) === 1,
     await page.textContent('#db-status'));
+  const lrms = await page.evaluate(() => document.getElementById('lambda-rms').textContent);
+  check('λ_RMS of the database shown', /λ_RMS = \d/.test(lrms), lrms);
   perfOut.firstPlotMs = await page.evaluate(() => window.rotorlabPerf.firstPlotMs);
   check('time to first plot measured', perfOut.firstPlotMs > 0, `${perfOut.firstPlotMs.toFixed(0)} ms (goal ≤ 2000 ms)`);
   await page.waitForFunction((n) => document.querySelectorAll('canvas[data-chart][data-drawn]').length >= n, LIVE.length, { timeout: 10000 });
