@@ -292,6 +292,11 @@ function showCriticals(list) {
     li.textContent = `${c.label} (${c.whirl}): ${Math.round(c.speed_rpm)} rpm, ${c.freq_hz.toFixed(1)} Hz`;
     ul.append(li);
   }
+  if (!list || list.length === 0) {
+    const li = document.createElement('li');
+    li.textContent = `no branch crosses 1X between ${DYN_SWEEP.speedMin} and ${DYN_SWEEP.speedMax} rpm`;
+    ul.append(li);
+  }
 }
 
 function onDynMessage(e) {
