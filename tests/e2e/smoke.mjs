@@ -6,7 +6,7 @@
 //   * no console error, no request to another origin;
 //   * invalid URL values fall back to defaults with a notice;
 //   * a second run with a corrupted database shows the banner and the live charts still draw
-//     (at devicePixelRatio 2, checking the HiDPI backing store).
+//     (at devicePixelRatio 2 in an 820 px window, checking the HiDPI backing store).
 // Measured (printed, and written to target/e2e/page-perf.json): time to first plot, slider
 // move → redrawn plots (median), wasm bundle gzipped. Screenshots go to target/e2e/.
 import { createRequire } from 'node:module';
@@ -53,11 +53,11 @@ async function startServer() {
   return { server, url };
 }
 
-async function launch(dir, scale) {
+async function launch(dir, scale, width = 1280) {
   return chromium.launchPersistentContext(dir, {
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
-    viewport: { width: 1280, height: 900 },
+    viewport: { width, height: 900 },
     deviceScaleFactor: scale,
     acceptDownloads: true,
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
@@ -289,9 +289,9 @@ try {
   await context.close();
   context = null;
 
-  // ---- run 2: corrupted database, devicePixelRatio 2 -------------------------------------------
+  // ---- run 2: corrupted database, devicePixelRatio 2, a narrow window ---------------------------
   dirs.push(fs.mkdtempSync(path.join(os.tmpdir(), 'rotorlab-chromium-')));
-  context = await launch(dirs[1], 2);
+  context = await launch(dirs[1], 2, 820);
   page = context.pages()[0] || (await context.newPage());
   log = watch(page, origin);
   await page.route('**/data/default-rig.rldb', (route) => route.fulfill({
@@ -304,6 +304,8 @@ try {
   await page.waitForFunction(() => document.querySelector('#chart-pressure[data-drawn]'), null, { timeout: 30000 });
   const cc = await page.evaluate(canvasSummary);
   check('live charts still drawn without the database', cc.pressure && cc.pressure.ink > 0.01 && cc.rotor && cc.rotor.ink > 0.01);
+  const drawBanners = await page.evaluate(() => [...document.querySelectorAll('#banners [data-kind^="draw-"], #banners [data-kind="panic"]')].map((b) => b.textContent));
+  check('a narrow window (820 CSS px) draws every chart', drawBanners.length === 0, drawBanners.join(' | '));
   check('HiDPI: backing store is 2× the CSS size', cc.pressure.w === 2 * cc.pressure.cw && cc.pressure.h === 2 * cc.pressure.ch,
     `${cc.pressure.w}×${cc.pressure.h} for ${cc.pressure.cw}×${cc.pressure.ch} CSS px`);
   await moveSlider(page, 'load', 20);
