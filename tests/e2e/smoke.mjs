@@ -319,6 +319,15 @@ try {
   console.log(`info devicePixelRatio 2 (no database): slider → redraw median ${perfOut.redrawMedianMsDpr2.toFixed(0)} ms (draw ${perfOut.drawMedianMsDpr2.toFixed(0)} ms)`);
   await page.screenshot({ path: path.join(outDir, 'page-corrupt-db.png'), fullPage: false });
   check('no console errors (corrupted database run)', log.errors.length === 0, log.errors.join(' | '));
+
+  // a missing database (HTTP 404; the browser logs the failed request itself)
+  await page.unroute('**/data/default-rig.rldb');
+  await page.route('**/data/default-rig.rldb', (route) => route.fulfill({ status: 404, contentType: 'text/plain', body: 'not found' }));
+  await page.reload({ waitUntil: 'load' });
+  await page.waitForSelector('[data-kind="database"]', { timeout: 30000 });
+  const missing = await page.textContent('[data-kind="database"]');
+  await page.waitForFunction(() => document.querySelector('#chart-pressure[data-drawn]'), null, { timeout: 30000 });
+  check('missing database → banner, live charts drawn', /HTTP 404/.test(missing), missing.trim());
 } catch (err) {
   check('browser test ran to the end', false, String(err && err.stack ? err.stack : err));
 } finally {
