@@ -186,18 +186,28 @@ function startWorker() {
   worker.onerror = (e) => {
     e.preventDefault();
     setBanner('solver', `The solver worker failed: ${e.message || 'unknown error'}. It is being restarted.`);
-    restartWorker();
+    restartWorker(true);
   };
 }
 
-function restartWorker() {
+// Automatic restarts are limited, so that a worker that cannot even start does not loop.
+const MAX_RESTARTS = 3;
+function restartWorker(retry) {
   worker?.terminate();
   inFlight = null;
+  if (perf.workerRestarts >= MAX_RESTARTS) {
+    setBanner('solver', 'The solver keeps failing; the plots keep the last converged state. Reload the page to try again.');
+    worker = null;
+    return false;
+  }
+  perf.workerRestarts += 1;
   startWorker();
-  requestSolve();
+  if (retry) requestSolve();
+  return true;
 }
 
 function send(req) {
+  if (!worker) return;
   inFlight = req;
   $('solve-status').textContent = 'solving…';
   worker.postMessage(req);
@@ -227,10 +237,10 @@ function onWorkerMessage(e) {
     perf.solveMs.push(m.solveMs);
     try {
       charts.setLive(m.state);
+      clearBanner('solver');
     } catch (err) {
       setBanner('solver', `The solver returned an unreadable state: ${err}`);
     }
-    clearBanner('solver');
     draw(LIVE_CHARTS);
     showReadouts();
     if (req && req.tInput !== undefined && perf.results > 1) perf.redrawMs.push(performance.now() - req.tInput);
@@ -245,11 +255,8 @@ function onWorkerMessage(e) {
     setBanner('solver', `${what}: ${m.message}. The plots keep the last converged state.`);
     $('solve-status').textContent = 'not converged — showing the last converged state';
     $('solve-status').className = 'bad';
-    if (m.panic) {
-      worker.terminate();
-      startWorker();
-      perf.workerRestarts += 1;
-    }
+    // the request that panicked is not retried (it would panic again)
+    if (m.panic) restartWorker(false);
   }
   if (queued) {
     const next = queued;
