@@ -98,7 +98,9 @@ impl RigSketch {
             .disks
             .iter()
             .map(|d| {
-                // Thin solid disk: I_p = m d²/8 → d; m = ρ π d²/4 w → w.
+                // From the inertia of a thin solid disk, I_p = m d²/8 → d, and m = ρ π d²/4 w
+                // → w (the model keeps only mass and inertias; for a disk with the shaft's
+                // bore this overestimates d by (d_i/d)²/2, 0.5 % for the default rig).
                 let dia = (8.0 * d.polar_inertia / d.mass).sqrt();
                 let width = d.mass / (rho * std::f64::consts::PI * dia * dia / 4.0);
                 DiskSketch {
@@ -117,7 +119,19 @@ impl RigSketch {
                 z_mm: z[s.node] * 1e3,
             })
             .collect();
-        let shaft = model.segments.iter().map(|s| s.od).fold(0.0, f64::max);
+        // The shaft's diameter: the outer diameter covering the greatest length (journal
+        // sleeves and collars are short).
+        let mut by_od: Vec<(f64, f64)> = Vec::new();
+        for seg in &model.segments {
+            match by_od.iter_mut().find(|(od, _)| *od == seg.od) {
+                Some((_, len)) => *len += seg.length,
+                None => by_od.push((seg.od, seg.length)),
+            }
+        }
+        let shaft = by_od
+            .iter()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map_or(0.0, |(od, _)| *od);
         RigSketch {
             shaft_diameter_mm: shaft * 1e3,
             disks,

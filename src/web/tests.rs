@@ -295,15 +295,18 @@ fn three_significant_digits() {
 
 #[test]
 fn the_default_live_grid_agrees_with_the_database_grid() {
-    // 48 × 11 (live default) against 72 × 15 (database) at the corners and the middle of the
-    // operating range. Measured: ε and M_r within 0.27 %, T_r(K) within 2.4 % (at 8000 rpm,
-    // where ε is smallest and the coefficients are most mesh-sensitive), p_max within 0.4 %.
-    for (f, w) in [
+    // 48 × 11 (live default) against 72 × 15 (database) at the corners and inside the
+    // operating range. Measured on the default rig (candidate D): ε and M_r within 0.12 %,
+    // T_r(K) within 1.04 %, p_max within 0.54 % (the peak is sampled on a coarser θ grid).
+    let points = [
         (0.0, 3000.0),
         (25.0, 3000.0),
         (30.0, 1000.0),
         (30.0, 8000.0),
-    ] {
+        (0.0, 1000.0),
+        (15.0, 5000.0),
+    ];
+    for (f, w) in points {
         let a = session().solve_point(f, w).unwrap();
         let b = LiveSession::create("half-sommerfeld", 72, 15)
             .unwrap()
@@ -311,21 +314,24 @@ fn the_default_live_grid_agrees_with_the_database_grid() {
             .unwrap();
         for (x, y) in a.bearings.iter().zip(&b.bearings) {
             let rel = |p: f64, q: f64| (p / q - 1.0).abs();
-            assert!(
-                rel(x.m_r(1.5), y.m_r(1.5)) < 5e-3,
-                "{f} N {w} rpm {}",
-                x.name
-            );
-            assert!(
-                rel(x.trace_k(), y.trace_k()) < 0.03,
-                "{f} N {w} rpm {}",
-                x.name
-            );
-            assert!(
-                rel(x.p_max_pa, y.p_max_pa) < 5e-3,
-                "{f} N {w} rpm {}",
-                x.name
-            );
+            let at = format!("{f} N {w} rpm {}", x.name);
+            assert!(rel(x.m_r(1.5), y.m_r(1.5)) < 5e-3, "{at}");
+            assert!(rel(x.trace_k(), y.trace_k()) < 0.02, "{at}");
+            assert!(rel(x.p_max_pa, y.p_max_pa) < 0.01, "{at}");
         }
     }
+}
+
+#[test]
+fn the_sketch_uses_the_shaft_and_disk_sizes_of_the_default_rig() {
+    // Default rig: Ø10 mm shaft with Ø25 mm journal sleeves; D1 Ø100 mm, 0.8 kg (10 mm bore).
+    let mut board = Board::new();
+    board.set_live(session().solve_point(10.0, 3000.0).unwrap());
+    let r = board.rotor_sketch().unwrap();
+    assert_eq!(r.shaft_diameter_mm, 10.0);
+    let d1 = &r.disks[0];
+    assert!((d1.diameter_mm - 100.0).abs() < 1.0, "{}", d1.diameter_mm);
+    assert!(d1.width_mm > 10.0 && d1.width_mm < 16.0, "{}", d1.width_mm);
+    assert_eq!(r.supports.len(), 4);
+    assert_eq!(r.journals.len(), 4);
 }
