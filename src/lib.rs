@@ -12,22 +12,32 @@
 //!   converged coefficients (paper §2.4, eqs. 3–6, 12–14).
 //! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
 //!   (paper §2.2, eqs. 1–2, 15).
+//! * [`dynamics`] — Campbell diagrams, synchronous critical speeds, cMAC branch tracking over
+//!   speed and end load, support participation and unbalance response on the database or on
+//!   live equilibria (paper §2.5, §3.2, eqs. 15–18).
 //! * [`plot`] — the charts of the page and the study report, generic over plotters'
 //!   drawing backends (SVG natively, an HTML canvas in the page).
+//! * [`study`] — the paper's §3 study on a rig: data for Figs. 8–15 and the Markdown
+//!   report with SVG figures (`rotorlab study`).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
 //! α inclination azimuth, M_r flexible-deformation index.
 
 pub mod database;
+pub mod dynamics;
 pub mod equilibrium;
 pub mod film;
 pub mod plot;
 pub mod rotor;
+pub mod study;
 pub mod web;
 /// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
 #[cfg(target_arch = "wasm32")]
 pub mod web_bench;
+/// The wasm facade of the rotordynamics session (Campbell, modes, participation).
+#[cfg(target_arch = "wasm32")]
+pub mod web_dynamics;
 
 /// The crate version, as built.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
