@@ -143,8 +143,8 @@ impl Rig {
     ///
     /// From a nearby state the full Newton step is already inside the region of quadratic
     /// convergence, so the first attempt takes undamped steps (2–3 iterations instead of the
-    /// 5 of the paper's 0.4-relaxed start); if it fails (film contact, divergence), the same
-    /// start is retried with `opts.newton.relaxation`, then a cold start. All attempts stop
+    /// 5 of the paper's 0.4-relaxed start); if it fails (film contact, divergence, or no
+    /// convergence within 10 iterations), the same start is retried with `opts.newton.relaxation`, then a cold start. All attempts stop
     /// on the same eq. 14 criteria, so the state is the same equilibrium. With `warm = None`
     /// this is [`Rig::solve`].
     pub fn solve_continued(
@@ -160,6 +160,9 @@ impl Rig {
         };
         let mut full = opts.clone();
         full.newton.relaxation = super::Relaxation::fixed(1.0);
+        // From a neighbouring state undamped Newton converges in 2–4 iterations; one that has
+        // not after 10 is not going to, so give up early and take the damped start.
+        full.newton.max_iterations = opts.newton.max_iterations.min(10);
         if let Ok(s) = self.solve(films, load_n, speed_rpm, Some(w), &full) {
             return Ok(s);
         }

@@ -293,7 +293,9 @@ impl LiveSession {
             )));
         }
         let warm = self.last.is_some();
-        let s = self.rig.solve(
+        // Continuation from the last converged point: undamped Newton first (3 iterations
+        // for a slider step), the damped start and a cold start as fall-backs.
+        let s = self.rig.solve_continued(
             &mut self.films,
             load_n,
             speed_rpm,
