@@ -22,7 +22,7 @@
 use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
 
 use super::{invalid, DynamicsError};
-use crate::rotor::modal::{RIGID_BODY_TOLERANCE, WHIRL_AMPLITUDE_FLOOR, WHIRL_PLANAR_TOLERANCE};
+use crate::rotor::modal::{whirl_from_orbits, RIGID_BODY_TOLERANCE};
 use crate::rotor::{dof, quadratic_eigen, Assembly, Complex64, Dof, SupportCoefficients, Whirl};
 
 /// Which eigen-model.
@@ -390,7 +390,7 @@ impl DynamicModel {
             shape /= Complex64::new(mm.sqrt(), 0.0);
         }
         // The whirl sense is invariant to the complex scaling: reuse the first expansion.
-        let (whirl, forward_fraction) = whirl_of(&xy);
+        let (whirl, forward_fraction) = whirl_from_orbits(&xy);
         let tau = std::f64::consts::TAU;
         DynMode {
             eigenvalue: lambda,
@@ -515,41 +515,4 @@ pub fn cmac_mass(m: &DMatrix<f64>, a: &DVector<Complex64>, b: &DVector<Complex64
     } else {
         0.0
     }
-}
-
-/// Whirl sense from the node orbits: x = Re(X e^{iωt}), y = Re(Y e^{iωt}) decompose into a
-/// forward circle r_f = |X + iY|/2 and a backward one r_b = |X − iY|/2 (same rule and
-/// thresholds as [`crate::rotor::modal`]).
-fn whirl_of(xy: &[(Complex64, Complex64)]) -> (Whirl, f64) {
-    let i = Complex64::new(0.0, 1.0);
-    let radii: Vec<(f64, f64)> = xy
-        .iter()
-        .map(|&(x, y)| ((x + i * y).norm_sqr() / 4.0, (x - i * y).norm_sqr() / 4.0))
-        .collect();
-    let max = radii.iter().map(|(f, b)| f + b).fold(0.0, f64::max);
-    let (sf, sb) = radii
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (f, bb)| (a + f, b + bb));
-    let fraction = if sf + sb > 0.0 { sf / (sf + sb) } else { 0.5 };
-    let floor = WHIRL_AMPLITUDE_FLOOR * WHIRL_AMPLITUDE_FLOOR * max;
-    let (mut fw, mut bw, mut planar) = (0, 0, 0);
-    for &(f, b) in &radii {
-        if f + b <= floor {
-            continue;
-        }
-        let sense = (f - b) / (f + b);
-        if sense > WHIRL_PLANAR_TOLERANCE {
-            fw += 1;
-        } else if sense < -WHIRL_PLANAR_TOLERANCE {
-            bw += 1;
-        } else {
-            planar += 1;
-        }
-    }
-    let whirl = match (fw > 0, bw > 0, planar > 0) {
-        (true, false, false) => Whirl::Forward,
-        (false, true, false) => Whirl::Backward,
-        _ => Whirl::Mixed,
-    };
-    (whirl, fraction)
 }

@@ -243,16 +243,24 @@ fn normalise_shape(shape: &mut DVector<Complex64>, n_nodes: usize) {
     }
 }
 
-/// Whirl from the orbit of every node: x = Re(X e^{iωt}), y = Re(Y e^{iωt}) decompose into
-/// a forward circle of radius r_f = |X + iY|/2 and a backward one r_b = |X − iY|/2.
+/// Whirl from the orbit of every node of a mode shape (see [`whirl_from_orbits`]).
 fn whirl_of(shape: &DVector<Complex64>, n_nodes: usize) -> (Whirl, f64) {
+    let xy: Vec<(Complex64, Complex64)> = (0..n_nodes)
+        .map(|n| (shape[dof(n, Dof::X)], shape[dof(n, Dof::Y)]))
+        .collect();
+    whirl_from_orbits(&xy)
+}
+
+/// Whirl sense and forward fraction from node orbits (X, Y): x = Re(X e^{iωt}),
+/// y = Re(Y e^{iωt}) decompose into a forward circle of radius r_f = |X + iY|/2 and a
+/// backward one r_b = |X − iY|/2. Nodes below [`WHIRL_AMPLITUDE_FLOOR`] of the largest orbit
+/// are ignored; a node is planar within [`WHIRL_PLANAR_TOLERANCE`]. Shared by the modal
+/// analysis here and the reduced models of `crate::dynamics`.
+pub fn whirl_from_orbits(xy: &[(Complex64, Complex64)]) -> (Whirl, f64) {
     let i = Complex64::new(0.0, 1.0);
-    let radii: Vec<(f64, f64)> = (0..n_nodes)
-        .map(|n| {
-            let x = shape[dof(n, Dof::X)];
-            let y = shape[dof(n, Dof::Y)];
-            ((x + i * y).norm_sqr() / 4.0, (x - i * y).norm_sqr() / 4.0)
-        })
+    let radii: Vec<(f64, f64)> = xy
+        .iter()
+        .map(|&(x, y)| ((x + i * y).norm_sqr() / 4.0, (x - i * y).norm_sqr() / 4.0))
         .collect();
     let max = radii.iter().map(|(f, b)| f + b).fold(0.0, f64::max);
     let (sf, sb) = radii
