@@ -7,6 +7,12 @@
 //! mode is the one with the largest cMAC (eq. 18) against the branch's point at the left end
 //! of the bracket, so the refinement can never jump to a neighbouring branch. The speed is
 //! converged to `critical_rel_tol` relative (default 1e-9).
+//!
+//! A sign change of g need not be a crossing: where the speed continuation hands a branch
+//! from one mode to another between two grid points (modes veering or an over-damped mode
+//! turning oscillatory), g jumps. The refinement then converges on the jump, not on a root,
+//! and its residual |f − Ω/60|/(Ω/60) stays large; such brackets (residual above
+//! [`JUMP_RESIDUAL`]) are not reported as critical speeds.
 
 use nalgebra::DVector;
 use serde::Serialize;
@@ -166,6 +172,10 @@ pub fn refine_critical(
     Ok(finish(branch, b, ev, evaluations))
 }
 
+/// Largest relative residual |f − Ω/60|/(Ω/60) of a refined bracket that still counts as a
+/// crossing; converged roots reach ≈ 1e-9, jumps of a branch between modes stay at O(0.1).
+pub const JUMP_RESIDUAL: f64 = 1e-6;
+
 fn finish(branch: usize, speed_rpm: f64, e: Eval, evaluations: usize) -> CriticalSpeed {
     let f1x = speed_rpm / 60.0;
     CriticalSpeed {
@@ -204,7 +214,7 @@ pub fn critical_speeds(
                 continue; // counted as the previous window's right end
             }
             if (ga > 0.0) != (gb > 0.0) || ga == 0.0 {
-                found.push(refine_critical(
+                let cr = refine_critical(
                     model,
                     source,
                     bi,
@@ -212,7 +222,10 @@ pub fn critical_speeds(
                     (w[1].speed_rpm, gb),
                     &w[0].shape,
                     opts,
-                )?);
+                )?;
+                if cr.residual_rel <= JUMP_RESIDUAL {
+                    found.push(cr);
+                }
             }
         }
         c.branches[bi].criticals = found;
