@@ -138,7 +138,7 @@ impl StudyOptions {
             database_grid: (linspace(0.0, 30.0, 7), linspace(1000.0, 8000.0, 4)),
             bootstrap_samples: 200,
             validation_film: false,
-            modal_loads_n: linspace(0.0, 30.0, 3),
+            modal_loads_n: linspace(0.0, 30.0, 7),
             modal_speeds_rpm: linspace(1000.0, 8000.0, 15),
             ..Self::full()
         }

@@ -1275,8 +1275,7 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
     let _ = writeln!(
         md,
         "* **Fig. 9's states.** {} The qualitative picture (axial asymmetry, h_min at an \
-         edge, a localised and much higher peak, K_xy of J4 changing sign at high M_r as the \
-         paper reports near M_r = 0.96) is the paper's.\n",
+         edge, a localised and much higher peak) is the paper's. {}\n",
         {
             let last = s.coefficients.loads_n.last().copied().unwrap_or(f64::NAN);
             let beyond: Vec<String> = s
@@ -1314,6 +1313,27 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
                 t.push_str("All targets were reached within the load range. ");
             }
             t
+        },
+        if s.kxy_sign_changes_j4_extended.is_empty() {
+            let eps = s
+                .fig9
+                .last()
+                .map(|c| c.bearing.eccentricity)
+                .unwrap_or(f64::NAN);
+            format!(
+                "K_xy of J4 does not change sign here (the paper: near M_r = 0.96): on this rig \
+                 M_r = 0.9 is mostly inclination (q_r, λ = {:.1}), J4's eccentricity is only \
+                 ε = {eps:.2} there, and a short film's cross-coupled stiffness reverses at high \
+                 eccentricity; K_xy of J4 falls towards the reversal over the Fig. 9 states ({}).",
+                s.lambda,
+                s.fig9_kxy_j4
+                    .iter()
+                    .map(|k| format!("{k:.3e}"))
+                    .collect::<Vec<_>>()
+                    .join(" → ")
+            )
+        } else {
+            "K_xy of J4 changes sign at high M_r, as the paper reports near M_r = 0.96.".to_string()
         }
     );
     if let (Some(c), Some(col)) = (&s.critical, &s.fig12) {
