@@ -238,9 +238,24 @@ fn a_column_comes_back_in_the_order_of_its_loads() {
 
 #[test]
 fn failed_points_are_recovered_from_the_converged_neighbour_above() {
-    // With an iteration limit of 6, a cold solve at −24 N and 1000 rpm on the default rig fails
+    // The recovery pass needs a column whose lowest load fails cold while the load above it
+    // converges cold. On the default rig (candidate E) every cold solve at 1000 rpm takes 5
+    // iterations from the lift-off limit near −35.4 N up to 28 N and 6 above, so no iteration
+    // limit separates a lower load from a higher one; candidate D (rigs/candidate-d.toml) has
+    // such a pair. With an iteration limit of 6, a cold solve there at −24 N and 1000 rpm fails
     // (without the limit it reports 6 iterations) while −22 N converges cold (5); the recovery
     // pass then solves −24 N warm from the −22 N state, exactly as a direct warm solve does.
+    static D: OnceLock<Rig> = OnceLock::new();
+    let rig = || {
+        D.get_or_init(|| {
+            let text = std::fs::read_to_string("rigs/candidate-d.toml").unwrap();
+            Rig::new(
+                rotorlab::rotor::RotorModel::from_toml_str(&text).unwrap(),
+                None,
+            )
+            .unwrap()
+        })
+    };
     let opts = BuildOptions {
         newton: NewtonOptions {
             max_iterations: 6,
@@ -252,7 +267,8 @@ fn failed_points_are_recovered_from_the_converged_neighbour_above() {
         newton: opts.newton,
         ..PointOptions::default()
     };
-    let mut films = films(1000.0);
+    let mut films = rig().films(1000.0).unwrap();
+    films.coefficient_method = CoefficientMethod::CentredDifferences;
     assert!(rig().solve(&mut films, -24.0, 1000.0, None, &p).is_err());
     let above = rig().solve(&mut films, -22.0, 1000.0, None, &p).unwrap();
     let mut p_warm = p.clone();

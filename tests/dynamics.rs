@@ -645,10 +645,19 @@ fn load_tracking_follows_each_branch_by_cmac() {
         }
     }
     assert!(t.max_inter_branch_cmac < 0.95);
-    // Stiffening J4 raises every tracked critical speed (or leaves it), never lowers it.
+    // Stiffening J4 raises the critical speeds of the four synchronous branches of the paper.
+    // Rayleigh's monotonicity (a stiffer support never lowers a natural frequency) holds for
+    // undamped, non-gyroscopic systems only: with the springs' 300 N s/m damping and the
+    // gyroscopic coupling a weakly coupled high branch may move slightly down — on the default
+    // rig H5 by −0.049 % (−0.031 % with the skew part of the springs removed) — so the others
+    // are only bounded.
     for b in &t.branches {
         if let Some(ch) = b.change_percent {
-            assert!(ch > -1e-6, "{}: {ch} %", b.label);
+            if ["FW", "BW", "H1", "H2"].contains(&b.label.as_str()) {
+                assert!(ch > 0.0, "{}: {ch} %", b.label);
+            } else {
+                assert!(ch > -0.1, "{}: {ch} %", b.label);
+            }
         }
     }
 }

@@ -20,8 +20,7 @@ fn run(args: &[&str]) -> serde_json::Value {
 
 #[test]
 fn campbell_json_has_branches_and_critical_speeds() {
-    // Past the database's 8000 rpm the coefficients are clamped (flagged): the first
-    // bending family of the default rig lies near 11 500 rpm.
+    // Past the database's 8000 rpm the coefficients are clamped (flagged).
     let v = run(&[
         "campbell",
         "--db",
@@ -29,17 +28,25 @@ fn campbell_json_has_branches_and_critical_speeds() {
         "--load-n",
         "25",
         "--speeds",
-        "1000:14000:53",
+        "1000:14000:105",
         "--json",
     ]);
     let branches = v["branches"].as_array().unwrap();
     assert_eq!(branches.len(), 8);
     for b in branches {
         let f = b["frequency_hz"].as_array().unwrap();
-        assert_eq!(f.len(), 53);
-        // 250 rpm steps: the four oil-whirl branches near 0.5X (close to each other) keep
-        // cMAC ≈ 0.97–0.99 between steps, the bending branches > 0.99.
-        assert!(b["min_adjacent_cmac"].as_f64().unwrap() > 0.95);
+        assert_eq!(f.len(), 105);
+        // 125 rpm steps. On the default rig the four oil-whirl branches (near 0.5X, close to
+        // each other) run into the first bending pair near 51 Hz from ≈ 6000 rpm (oil whip)
+        // and veer there: between steps they keep cMAC ≥ 0.92 (measured 0.919–0.999), the
+        // synchronous branches ≥ 0.96 (at 250 rpm steps the veering drops them to 0.78–0.90).
+        let cmac = b["min_adjacent_cmac"].as_f64().unwrap();
+        let label = b["label"].as_str().unwrap();
+        if ["FW", "BW", "H1", "H2"].contains(&label) {
+            assert!(cmac > 0.95, "{label}: {cmac}");
+        } else {
+            assert!(cmac > 0.9, "{label}: {cmac}");
+        }
     }
     assert_eq!(v["any_clamped"], true);
     let crit = v["critical_speeds"].as_array().unwrap();
@@ -67,7 +74,7 @@ fn track_and_unbalance_json() {
         "--db",
         DB,
         "--loads",
-        "0:30:4",
+        "0:30:7",
         "--speeds",
         "1000:8000:29",
         "--json",
@@ -76,7 +83,9 @@ fn track_and_unbalance_json() {
     assert!(!branches.is_empty());
     for b in branches {
         let pts = b["points"].as_array().unwrap();
-        assert_eq!(pts.len(), 4);
+        assert_eq!(pts.len(), 7);
+        // 5 N steps: H1, the branch with the most bearing participation (16 %), changes its
+        // shape most between loads (cMAC 0.994 measured; 0.978 at 10 N steps, 0.9998 at 1 N).
         assert!(b["min_adjacent_cmac"].as_f64().unwrap() > 0.99);
         let p0 = &pts[0];
         assert!(p0["participation"]["stiffness"].as_f64().unwrap() > 0.0);

@@ -476,12 +476,19 @@ fn spinning_free_rotor_keeps_three_zero_modes_and_nutates_forward() {
 // ---------------------------------------------------------------------------------------
 
 #[test]
-fn reduced_modal_analysis_matches_the_full_solve_on_the_default_rig() {
-    let asm = Assembly::new(&RotorModel::default_rig()).unwrap();
+fn reduced_modal_analysis_matches_the_full_solve_on_candidate_d() {
+    // Candidate D (rigs/candidate-d.toml, the default rig before candidate E). On the current
+    // default rig the truncation converges much more slowly — |Δλ|/|λ| of the first pair
+    // 1.1e-3 at n_b = 30, 7.2e-4 at 60, 2.4e-4 at 120 of 148 DOF, 5e-9 at 146 — because its
+    // heavy Ø100 mm disks on a Ø9 mm shaft couple the low modes gyroscopically to the mesh's
+    // highest ones (docs/validation.md). The dynamics code uses the Craig–Bampton model,
+    // tested against the full solve on the default rig in tests/dynamics.rs.
+    let text = std::fs::read_to_string("rigs/candidate-d.toml").unwrap();
+    let asm = Assembly::new(&RotorModel::from_toml_str(&text).unwrap()).unwrap();
     let speed = 3000.0 * std::f64::consts::PI / 30.0;
     // Light and heavy support damping (N s/m); basis sizes 30 and 20 with their
-    // tolerances on |Δλ|/|λ|, |Δζ| and 1 − cMAC (about 5× the measured worst case on the
-    // default rig: |Δλ|/|λ| 7.4e-6 / 3.0e-5, |Δζ| 4.9e-7 / 1.2e-6, 1 − cMAC 1.05e-4 for both
+    // tolerances on |Δλ|/|λ|, |Δζ| and 1 − cMAC (about 5× the measured worst case on
+    // candidate D: |Δλ|/|λ| 7.4e-6 / 3.0e-5, |Δζ| 4.9e-7 / 1.2e-6, 1 − cMAC 1.05e-4 for both
     // bases — the cMAC is limited by a close FW/BW pair on isotropic supports, whose shapes
     // mix slightly, not by the truncation).
     for cj in [300.0, 3000.0] {

@@ -296,8 +296,10 @@ fn three_significant_digits() {
 #[test]
 fn the_default_live_grid_agrees_with_the_database_grid() {
     // 48 × 11 (live default) against 72 × 15 (database) at the corners and inside the
-    // operating range. Measured on the default rig (candidate D): ε and M_r within 0.12 %,
-    // T_r(K) within 1.04 %, p_max within 0.54 % (the peak is sampled on a coarser θ grid).
+    // operating range. Measured on the default rig (candidate E): M_r within 0.17 %, T_r(K)
+    // within 1.3 %, p_max within 2.3 %. p_max is the least accurate: the peak is sampled on
+    // coarser θ and z grids, and at 30 N, 1000 rpm J4 runs at ε 0.65 tilted by 0.13°, so its
+    // pressure peaks at the bearing edge, where 11 axial stations resolve it worst.
     let points = [
         (0.0, 3000.0),
         (25.0, 3000.0),
@@ -315,23 +317,30 @@ fn the_default_live_grid_agrees_with_the_database_grid() {
         for (x, y) in a.bearings.iter().zip(&b.bearings) {
             let rel = |p: f64, q: f64| (p / q - 1.0).abs();
             let at = format!("{f} N {w} rpm {}", x.name);
-            assert!(rel(x.m_r(1.5), y.m_r(1.5)) < 5e-3, "{at}");
-            assert!(rel(x.trace_k(), y.trace_k()) < 0.02, "{at}");
-            assert!(rel(x.p_max_pa, y.p_max_pa) < 0.01, "{at}");
+            let (m, k, p) = (
+                rel(x.m_r(1.5), y.m_r(1.5)),
+                rel(x.trace_k(), y.trace_k()),
+                rel(x.p_max_pa, y.p_max_pa),
+            );
+            println!("{at}: M_r {m:.2e}, T_r(K) {k:.2e}, p_max {p:.2e}");
+            assert!(m < 5e-3, "{at}: M_r {m}");
+            assert!(k < 0.02, "{at}: T_r(K) {k}");
+            assert!(p < 0.04, "{at}: p_max {p}");
         }
     }
 }
 
 #[test]
 fn the_sketch_uses_the_shaft_and_disk_sizes_of_the_default_rig() {
-    // Default rig: Ø10 mm shaft with Ø25 mm journal sleeves; D1 Ø100 mm, 0.8 kg (10 mm bore).
+    // Default rig: Ø9 mm shaft with Ø25 mm journal sleeves; D1 Ø100 mm, 1.05 kg (9 mm bore,
+    // 17.3 mm wide).
     let mut board = Board::new();
     board.set_live(session().solve_point(10.0, 3000.0).unwrap());
     let r = board.rotor_sketch().unwrap();
-    assert_eq!(r.shaft_diameter_mm, 10.0);
+    assert_eq!(r.shaft_diameter_mm, 9.0);
     let d1 = &r.disks[0];
     assert!((d1.diameter_mm - 100.0).abs() < 1.0, "{}", d1.diameter_mm);
-    assert!(d1.width_mm > 10.0 && d1.width_mm < 16.0, "{}", d1.width_mm);
+    assert!(d1.width_mm > 15.0 && d1.width_mm < 20.0, "{}", d1.width_mm);
     assert_eq!(r.supports.len(), 4);
     assert_eq!(r.journals.len(), 4);
 }
