@@ -1405,19 +1405,45 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
             );
         }
         Some(c) => {
-            let _ =
-                writeln!(
-                md,
-                "* **Modal sensitivities.** The paper's claim that the lowest branches change least {} here \
-                 (|Δ| order {}), and the sensitivity ordering {} the participation ordering \
-                 across all four branches (participation order {}); {}. What carries over is \
-                 the branch dependence itself (the changes differ by a factor {:.0} between \
-                 branches) and that the global mode shapes are preserved (cMAC ≈ 1). A \
-                 plausible reason, not verified here: the end load stiffens J4 and softens J3 \
+            let both = c.lower_change_less && c.follows_stiffness && c.follows_displacement;
+            let why = if both {
+                let m = s.modal.as_ref().expect("claims come from the modal part");
+                let pk = |l: &str| {
+                    m.branch(l)
+                        .map(|b| b.participation_low_pct.0)
+                        .unwrap_or(f64::NAN)
+                };
+                format!(
+                    "Why: at the low pair's shape the bearings sit almost at the mode's nodes \
+                     (bearing-stiffness participation FW {:.2} %, BW {:.3} %), so even J4's \
+                     tenfold stiffening and J3's softening barely reach it, while H1 ({:.1} %) \
+                     and H2 ({:.2} %) move the journals and follow the redistributed films; the \
+                     global mode shapes are preserved throughout (cMAC ≈ 1), the \
+                     paper's conclusion that participation, not the size of the local stiffness \
+                     change, decides a branch's response.",
+                    pk("FW"),
+                    pk("BW"),
+                    pk("H1"),
+                    pk("H2")
+                )
+            } else {
+                "A plausible reason, not verified here: the end load stiffens J4 and softens J3 \
                  at once, so a branch's net shift depends on how its participation splits \
                  between them rather than on its total, and on strongly damped films a \
-                 stiffness participation says only part of the story.\n",
-                if c.lower_change_less { "holds" } else { "does not hold" },
+                 stiffness participation says only part of the story."
+                    .to_string()
+            };
+            let _ = writeln!(
+                md,
+                "* **Modal sensitivities.** The paper's claim that the lowest branches change \
+                 least {} here (|Δ| order {}), and the sensitivity ordering {} the participation \
+                 ordering across all four branches (participation order {}); {}. The changes \
+                 differ by a factor {:.0} between branches (the paper: about 400). {}\n",
+                if c.lower_change_less {
+                    "holds"
+                } else {
+                    "does not hold"
+                },
                 c.sensitivity.join(" > "),
                 if c.follows_stiffness && c.follows_displacement {
                     "follows"
@@ -1427,11 +1453,12 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
                 c.stiffness.join(" > "),
                 if c.pairs_follow_participation {
                     "within each close pair (FW/BW, H1/H2) the branch with the larger \
-                     participation does change more"
+                     participation changes more"
                 } else {
                     "not even within the close pairs FW/BW and H1/H2"
                 },
-                c.spread
+                c.spread,
+                why
             );
         }
     }
