@@ -674,6 +674,32 @@ fn degenerate_field_data() {
 }
 
 #[test]
+fn campbell_marks_the_current_speed() {
+    let mut c = samples::campbell(57);
+    let plain = render_svg(760, 460, |a| draw_campbell(a, &c, &style()))
+        .unwrap()
+        .0;
+    assert!(!plain.contains("current speed") && !plain.contains("now "));
+    c.current_speed_rpm = Some(4321.0);
+    let marked = render_svg(760, 460, |a| draw_campbell(a, &c, &style()))
+        .unwrap()
+        .0;
+    assert!(marked.contains("current speed"), "legend entry");
+    assert!(marked.contains("now 4321 rpm"), "label");
+    // Outside the sweep the speed axis grows to show it; a non-finite speed draws nothing.
+    c.current_speed_rpm = Some(1.0e5);
+    let far = render_svg(760, 460, |a| draw_campbell(a, &c, &style()))
+        .unwrap()
+        .0;
+    assert!(far.contains("now 100000 rpm"));
+    c.current_speed_rpm = Some(f64::NAN);
+    let nan = render_svg(760, 460, |a| draw_campbell(a, &c, &style()))
+        .unwrap()
+        .0;
+    assert_eq!(nan, plain);
+}
+
+#[test]
 fn degenerate_campbell_modes_bars_rotor() {
     let mut c = samples::campbell(9);
     c.branches[0].freq_hz.pop();
@@ -686,6 +712,7 @@ fn degenerate_campbell_modes_bars_rotor() {
         branches: vec![],
         excitation_orders: vec![1.0],
         criticals: vec![],
+        current_speed_rpm: Some(3000.0),
     };
     assert!(matches!(
         render_svg(500, 300, |a| draw_campbell(a, &empty, &style())),

@@ -241,7 +241,8 @@ function onWorkerMessage(e) {
     } catch (err) {
       setBanner('solver', `The solver returned an unreadable state: ${err}`);
     }
-    draw(LIVE_CHARTS);
+    // the Campbell diagram marks the live speed (its sweep itself follows the load only)
+    draw([...LIVE_CHARTS, 'campbell']);
     showReadouts();
     if (req && req.tInput !== undefined && perf.results > 1) perf.redrawMs.push(performance.now() - req.tInput);
     const s = m.state;

@@ -84,6 +84,7 @@ pub fn campbell_data(c: &Campbell, title: &str) -> CampbellData {
                 freq_hz: cr.frequency_hz,
             })
             .collect(),
+        current_speed_rpm: None,
     }
 }
 

@@ -79,6 +79,10 @@ pub struct CampbellData {
     pub excitation_orders: Vec<f64>,
     /// Critical speeds to mark.
     pub criticals: Vec<CriticalSpeed>,
+    /// The current operating speed, rpm, drawn as a vertical line (the page's speed
+    /// slider); `None`: no marker.
+    #[serde(default)]
+    pub current_speed_rpm: Option<f64>,
 }
 
 impl CampbellData {
@@ -217,6 +221,8 @@ fn order_name(o: f64) -> String {
 }
 
 const UNSTABLE: RGBColor = RGBColor(180, 0, 0);
+/// The current-speed marker (Okabe–Ito bluish green).
+const CURRENT: RGBColor = RGBColor(0, 158, 115);
 const WHITE_RGB: RGBColor = RGBColor(255, 255, 255);
 
 /// Pushes sorted label positions apart so that neighbours are at least `gap` px apart.
@@ -275,6 +281,18 @@ pub fn draw_campbell<DB: DrawingBackend>(
             },
         ));
     }
+    let current = data
+        .current_speed_rpm
+        .filter(|x| x.is_finite() && *x >= 0.0);
+    if current.is_some() {
+        legend.push(LegendItem::new(
+            "current speed",
+            Glyph::Line {
+                color: CURRENT,
+                dashed: true,
+            },
+        ));
+    }
     if data.has_unstable() {
         legend.push(LegendItem::new(
             "unstable (ζ < 0)",
@@ -294,11 +312,17 @@ pub fn draw_campbell<DB: DrawingBackend>(
         .chain(data.criticals.iter().map(|c| (c.speed_rpm, c.freq_hz)))
         .filter(|p| finite(p.0, p.1))
         .collect();
+    // The current speed stays inside the speed axis (it may lie outside the sweep).
+    let x_extra: Vec<f64> = if pts.is_empty() {
+        vec![]
+    } else {
+        current.into_iter().collect()
+    };
     let (w, h) = hd.body.dim_in_pixel();
     let xt = ((w as f64 / style.scale - 120.0) / 80.0).clamp(2.0, 10.0) as usize;
     let yt = ((h as f64 / style.scale - 60.0) / 45.0).clamp(2.0, 8.0) as usize;
     let axes = AxisSpec::auto(
-        pts.iter().map(|p| p.0),
+        pts.iter().map(|p| p.0).chain(x_extra.iter().copied()),
         "spin speed Ω (rpm)",
         AutoRange {
             pad: 0.0,
@@ -360,6 +384,39 @@ pub fn draw_campbell<DB: DrawingBackend>(
                     Some((style.pxi(6.0), style.pxi(4.0))),
                 )?;
             }
+        }
+    }
+
+    // The current speed: a vertical line over the whole frequency range, labelled at the top.
+    if let Some(x) = current {
+        let (y_lo, y_hi) = (y_axis.lo.min(y_axis.hi), y_axis.lo.max(y_axis.hi));
+        if let (Some(a), Some(b)) = (layout.px(x, y_lo), layout.px(x, y_hi)) {
+            draw_polyline(
+                scr,
+                vec![a, b],
+                CURRENT,
+                style.stroke(1.5),
+                Some((style.pxi(3.0), style.pxi(3.0))),
+            )?;
+            let text = format!("now {x:.0} rpm");
+            let (tw, _) = pen.measure(&hd.body, &text, 0.85)?;
+            let right = b.0 + style.pxi(4.0) + tw as i32 <= layout.plot.x1;
+            pen.draw_text(
+                scr,
+                &text,
+                (
+                    if right {
+                        b.0 + style.pxi(4.0)
+                    } else {
+                        b.0 - style.pxi(4.0)
+                    },
+                    b.1 + style.pxi(2.0),
+                ),
+                0.85,
+                CURRENT,
+                if right { HPos::Left } else { HPos::Right },
+                VPos::Top,
+            )?;
         }
     }
 

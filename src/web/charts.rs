@@ -265,7 +265,12 @@ impl Board {
             "c" => ChartData::Line(self.coefficient_chart(true)),
             "trk" => ChartData::Line(self.trace_chart()),
             "ratio" => ChartData::Line(self.ratio_chart()),
-            "campbell" => ChartData::Campbell(self.dynamics.as_ref()?.0.clone()),
+            "campbell" => {
+                // The Campbell sweep belongs to the load; the live speed is marked on it.
+                let mut c = self.dynamics.as_ref()?.0.clone();
+                c.current_speed_rpm = self.live.as_ref().map(|l| l.speed_rpm);
+                ChartData::Campbell(c)
+            }
             "modes" => ChartData::Modes(self.dynamics.as_ref()?.1.clone()),
             "participation" => ChartData::Participation(self.dynamics.as_ref()?.2.clone()),
             _ => return None,

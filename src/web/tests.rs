@@ -344,3 +344,49 @@ fn the_sketch_uses_the_shaft_and_disk_sizes_of_the_default_rig() {
     assert_eq!(r.supports.len(), 4);
     assert_eq!(r.journals.len(), 4);
 }
+
+#[test]
+fn the_campbell_chart_marks_the_live_speed() {
+    use crate::plot::{CampbellBranch, CampbellData, ModeShapeData, ParticipationData, Whirl};
+    let mut board = Board::new();
+    board.set_live(session().solve_point(10.0, 4200.0).unwrap());
+    assert!(board.chart("campbell").is_none(), "no dynamics result yet");
+    let campbell = CampbellData {
+        title: "Campbell".into(),
+        branches: vec![CampbellBranch {
+            label: "FW".into(),
+            whirl: Whirl::Forward,
+            speed_rpm: vec![1000.0, 8000.0],
+            freq_hz: vec![50.0, 51.0],
+            unstable: vec![],
+        }],
+        excitation_orders: vec![1.0],
+        criticals: vec![],
+        current_speed_rpm: None,
+    };
+    let modes = ModeShapeData {
+        title: String::new(),
+        z_mm: vec![],
+        supports: vec![],
+        disks: vec![],
+        branches: vec![],
+    };
+    let part = ParticipationData {
+        title: String::new(),
+        branches: vec![],
+        measures: vec![],
+        log_y: true,
+    };
+    board.dynamics = Some((campbell, modes, part));
+    let Some(ChartData::Campbell(c)) = board.chart("campbell") else {
+        panic!("campbell chart");
+    };
+    assert_eq!(c.current_speed_rpm, Some(4200.0));
+    // The stored sweep is untouched: the marker follows the live state only.
+    assert_eq!(board.dynamics.as_ref().unwrap().0.current_speed_rpm, None);
+    board.set_live(session().solve_point(10.0, 2500.0).unwrap());
+    let Some(ChartData::Campbell(c)) = board.chart("campbell") else {
+        panic!("campbell chart");
+    };
+    assert_eq!(c.current_speed_rpm, Some(2500.0));
+}

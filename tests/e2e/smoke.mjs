@@ -163,6 +163,7 @@ try {
   }
 
   const dynBefore = await page.evaluate(() => window.rotorlabPerf.dynResults);
+  let d1 = null;
   await moveSlider(page, 'load', 25);
   const c1 = await page.evaluate(canvasSummary);
   const r1 = await page.evaluate(readouts);
@@ -170,7 +171,7 @@ try {
   check('readouts change with the load', r1.eps !== r0.eps && r1.load !== r0.load, `ε ${r0.eps} → ${r1.eps}, p_max ${r0.p_max} → ${r1.p_max}`);
   if (dynAvailable) {
     await page.waitForFunction((b) => window.rotorlabPerf.dynResults > b, dynBefore, { timeout: 120000 });
-    const d1 = await page.evaluate(canvasSummary);
+    d1 = await page.evaluate(canvasSummary);
     for (const id of DYN) check(`canvas ${id} changes with the load`, d1[id] && d1[id].hash !== d0[id].hash);
     const dm = await page.evaluate(() => window.rotorlabPerf.dynMs);
     perfOut.campbellMs = median(dm);
@@ -183,6 +184,13 @@ try {
   for (const id of LIVE) check(`canvas ${id} changes with the speed`, c2[id] && c2[id].hash !== c1[id].hash);
   check('readouts change with the speed', r2.eps !== r1.eps && r2.speed !== r1.speed, `ε ${r1.eps} → ${r2.eps}`);
   check('state is in the URL', /F=25&rpm=6000/.test(page.url()), page.url());
+  if (dynAvailable) {
+    // the sweep belongs to the load; the live speed is marked on it and moves with the slider
+    const dynNow = await page.evaluate(() => window.rotorlabPerf.dynResults);
+    check('Campbell diagram marks the new speed without a new sweep',
+      c2.campbell && c2.campbell.hash !== d1.campbell.hash && dynNow === dynBefore + 1,
+      `sweeps ${dynNow - dynBefore} since the load move`);
+  }
 
   // slider move → redrawn plots, each move waited for (what a student dragging sees per step)
   await page.evaluate(() => { for (const k of ['redrawMs', 'solveMs', 'drawMs']) window.rotorlabPerf[k].length = 0; });

@@ -197,6 +197,7 @@ pub fn campbell(n: usize) -> CampbellData {
         branches,
         excitation_orders: vec![1.0],
         criticals,
+        current_speed_rpm: None,
     }
 }
 
