@@ -913,8 +913,9 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
                 md,
                 "First synchronous critical speed at F = {} N: the lowest speed at which a mode \
                  of eq. 15 — with the journals' full K_oil, C_oil from the coupled equilibrium \
-                 at each trial speed — crosses the 1X line from above (Illinois root finding, \
-                 {} evaluations): **{:.1} rpm** ({:.2} Hz, {:?} whirl, ζ = {:.3}; \
+                 at each trial speed — crosses the 1X line from above (a Campbell sweep with \
+                 live equilibria, branches followed by cMAC, Brent root finding; {} \
+                 evaluations): **{:.1} rpm** ({:.2} Hz, {:?} whirl, ζ = {:.3}; \
                  |f − Ω/60|/(Ω/60) = {:.1e}; {} oscillatory modes run below 1X there without \
                  crossing it). The paper's is {} rpm; ours lies {} the database's speed range; \
                  the column is solved with live equilibria.\n",
