@@ -4,6 +4,8 @@
 //! crossing, the reduced model against the full one, participation and unbalance response.
 //! Tolerances are justified in docs/validation.md, "Rotordynamics".
 
+mod common;
+
 use nalgebra::Matrix2;
 use rotorlab::database::{BearingRecord, Database, DatabaseMeta, StateRecord};
 use rotorlab::dynamics::{
@@ -580,39 +582,7 @@ fn load_tracking_follows_each_branch_by_cmac() {
     let names: Vec<String> = asm.journals.iter().map(|j| j.name.clone()).collect();
     let loads: Vec<f64> = (0..4).map(|i| 10.0 * i as f64).collect();
     let speeds = sweep(1000.0, 8000.0, 8);
-    let mut db = Database::new(DatabaseMeta::new(0, names), loads.clone(), speeds.clone()).unwrap();
-    for (i, &f) in loads.iter().enumerate() {
-        for (j, &s) in speeds.iter().enumerate() {
-            let bearings = (0..4)
-                .map(|b| {
-                    let k = 3e5 * (1.0 + s / 40000.0) * if b == 3 { 1.0 + f / 10.0 } else { 1.0 };
-                    let mut v = [0.0; 16];
-                    v[..8].copy_from_slice(&[
-                        k,
-                        0.1 * k,
-                        -0.1 * k,
-                        1.1 * k,
-                        300.0,
-                        0.0,
-                        0.0,
-                        320.0,
-                    ]);
-                    BearingRecord::from_values(v, true)
-                })
-                .collect();
-            db.set_state(
-                i,
-                j,
-                StateRecord {
-                    converged: true,
-                    iterations: 1,
-                    residual: 0.0,
-                    bearings,
-                },
-            )
-            .unwrap();
-        }
-    }
+    let db = common::spring_database(names, &loads, &speeds);
     let table = db.lookup_table().unwrap();
     let model =
         DynamicModel::craig_bampton(&asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[])

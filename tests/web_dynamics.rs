@@ -3,7 +3,8 @@
 //! `wasm-pack test --node -- --test web_dynamics` (wasm only: the facade is not compiled
 //! natively).
 
-use rotorlab::database::{BearingRecord, Database, DatabaseMeta, StateRecord};
+mod common;
+
 use rotorlab::dynamics::plots::CriticalSummary;
 use rotorlab::dynamics::{CampbellView, Session};
 use rotorlab::plot::{CampbellData, ModeShapeData, ParticipationData};
@@ -11,46 +12,11 @@ use rotorlab::rotor::RotorModel;
 use rotorlab::web_dynamics::DynamicsSession;
 use wasm_bindgen_test::wasm_bindgen_test;
 
-/// A small database for the default rig's J1–J4: stiff-ish, cross-coupled springs that grow
-/// with speed and (at J4) with load, so that several branches cross 1X in 1000–8000 rpm.
+/// A small database for the default rig's J1–J4 (`common::spring_database`): springs that
+/// grow with speed and (at J4) with load, so that several branches cross 1X in 1000–8000 rpm.
 fn small_database() -> Vec<u8> {
     let names = (1..=4).map(|b| format!("J{b}")).collect();
-    let loads = vec![0.0, 15.0, 30.0];
-    let speeds = vec![1000.0, 4500.0, 8000.0];
-    let mut db = Database::new(DatabaseMeta::new(0, names), loads.clone(), speeds.clone()).unwrap();
-    for (i, &f) in loads.iter().enumerate() {
-        for (j, &s) in speeds.iter().enumerate() {
-            let bearings = (0..4)
-                .map(|b| {
-                    let k = 3e5 * (1.0 + s / 40000.0) * if b == 3 { 1.0 + f / 10.0 } else { 1.0 };
-                    let mut v = [0.0; 16];
-                    v[..8].copy_from_slice(&[
-                        k,
-                        0.1 * k,
-                        -0.1 * k,
-                        1.1 * k,
-                        300.0,
-                        0.0,
-                        0.0,
-                        320.0,
-                    ]);
-                    BearingRecord::from_values(v, true)
-                })
-                .collect();
-            db.set_state(
-                i,
-                j,
-                StateRecord {
-                    converged: true,
-                    iterations: 1,
-                    residual: 0.0,
-                    bearings,
-                },
-            )
-            .unwrap();
-        }
-    }
-    db.to_bytes()
+    common::spring_database(names, &[0.0, 15.0, 30.0], &[1000.0, 4500.0, 8000.0]).to_bytes()
 }
 
 #[derive(serde::Deserialize)]
