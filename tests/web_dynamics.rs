@@ -5,6 +5,7 @@
 
 mod common;
 
+use rotorlab::database::Database;
 use rotorlab::dynamics::plots::CriticalSummary;
 use rotorlab::dynamics::{CampbellView, Session};
 use rotorlab::plot::{CampbellData, ModeShapeData, ParticipationData};
