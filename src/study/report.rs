@@ -186,32 +186,18 @@ fn fig8(study: &Study) -> Result<Figure, StudyError> {
 fn coefficient_figure(study: &Study, damping: bool) -> Result<Figure, StudyError> {
     let col = &study.coefficients;
     let sym = if damping { "C̄" } else { "K̄" };
-    let names = ["xx", "xy", "yx", "yy"];
     let charts: Vec<LineChartData> = study
         .journals
         .iter()
         .enumerate()
         .map(|(b, name)| {
-            let bearing = &col_bearing(study, b);
-            let series = names
-                .iter()
-                .enumerate()
-                .map(|(k, n)| Series {
-                    label: format!("{sym}_{n}"),
-                    points: col
-                        .loads_n
-                        .iter()
-                        .enumerate()
-                        .filter_map(|(i, _)| col.at(i, b))
-                        .map(|r| {
-                            let (kk, cc) = dimensionless(r, bearing, col.speed_rpm);
-                            let m = if damping { cc } else { kk };
-                            (r.m_r, m[k / 2][k % 2])
-                        })
-                        .collect(),
-                    kind: SeriesKind::LineAndPoints,
-                })
-                .collect();
+            let series = coefficient_series(
+                col,
+                b,
+                &study.bearings[b],
+                damping,
+                SeriesKind::LineAndPoints,
+            );
             line(
                 &format!("{name} at {:.0} rpm", col.speed_rpm),
                 "M_r",
@@ -231,10 +217,32 @@ fn coefficient_figure(study: &Study, damping: bool) -> Result<Figure, StudyError
     })
 }
 
-/// The film bearing of journal `b` (for the non-dimensionalisation); stored in the study
-/// through the equilibrium column's bearing data.
-fn col_bearing(study: &Study, b: usize) -> crate::film::Bearing {
-    study.bearings[b].clone()
+/// The four dimensionless coefficients K̄_ij (C̄_ij if `damping`) of journal `b`, whose film
+/// is `bearing`, against M_r along the load column `col` (Figs. 10–11): one series per ij.
+fn coefficient_series(
+    col: &LoadColumn,
+    b: usize,
+    bearing: &crate::film::Bearing,
+    damping: bool,
+    kind: SeriesKind,
+) -> Vec<Series> {
+    let sym = if damping { "C̄" } else { "K̄" };
+    ["xx", "xy", "yx", "yy"]
+        .iter()
+        .enumerate()
+        .map(|(k, n)| Series {
+            label: format!("{sym}_{n}"),
+            points: (0..col.loads_n.len())
+                .filter_map(|i| col.at(i, b))
+                .map(|r| {
+                    let (kk, cc) = dimensionless(r, bearing, col.speed_rpm);
+                    let m = if damping { cc } else { kk };
+                    (r.m_r, m[k / 2][k % 2])
+                })
+                .collect(),
+            kind,
+        })
+        .collect()
 }
 
 fn fig9(study: &Study) -> Result<Vec<Figure>, StudyError> {
@@ -335,28 +343,11 @@ fn j4_extended_figure(study: &Study, col: &LoadColumn) -> Result<Option<Figure>,
     let Some(b) = journal_index(&study.journals, "J4") else {
         return Ok(None);
     };
-    let bearing = col_bearing(study, b);
-    let names = ["xx", "xy", "yx", "yy"];
     let charts: Vec<LineChartData> = [false, true]
         .iter()
         .map(|&damping| {
             let sym = if damping { "C̄" } else { "K̄" };
-            let series = names
-                .iter()
-                .enumerate()
-                .map(|(k, n)| Series {
-                    label: format!("{sym}_{n}"),
-                    points: (0..col.loads_n.len())
-                        .filter_map(|i| col.at(i, b))
-                        .map(|r| {
-                            let (kk, cc) = dimensionless(r, &bearing, col.speed_rpm);
-                            let m = if damping { cc } else { kk };
-                            (r.m_r, m[k / 2][k % 2])
-                        })
-                        .collect(),
-                    kind: SeriesKind::Line,
-                })
-                .collect();
+            let series = coefficient_series(col, b, &study.bearings[b], damping, SeriesKind::Line);
             line(
                 &format!(
                     "J4, F = 0–{:.0} N, {:.0} rpm",
