@@ -401,11 +401,14 @@ impl Board {
         })
     }
 
-    /// Chart 3: M_r(λ) versus load for every bearing from the database at the live speed,
-    /// M_r recomputed for the chosen λ from the stored ε and q_r; the live points marked.
-    pub fn mr_chart(&self) -> LineChartData {
+    /// One series per bearing over the database column at the live speed, `value` of each
+    /// record against the load, and the live state's point on each (`live`).
+    fn per_bearing(
+        &self,
+        value: impl Fn(&crate::database::BearingRecord) -> f64,
+        live: impl Fn(&LiveBearing) -> f64,
+    ) -> (Vec<Series>, Vec<PointMarker>) {
         let col = self.column();
-        let lambda = self.lambda;
         let series = self
             .bearing_names
             .iter()
@@ -414,14 +417,7 @@ impl Board {
                 label: name.clone(),
                 points: col
                     .iter()
-                    .map(|(f, r)| {
-                        (
-                            *f,
-                            r.get(b).map_or(f64::NAN, |r| {
-                                flexible_deformation_index(r.eps, r.q_r, lambda)
-                            }),
-                        )
-                    })
+                    .map(|(f, r)| (*f, r.get(b).map_or(f64::NAN, &value)))
                     .collect(),
                 kind: SeriesKind::Line,
             })
@@ -433,11 +429,22 @@ impl Board {
                 .map(|(b, lb)| PointMarker {
                     label: "live point".into(),
                     x: l.load_n,
-                    y: lb.m_r(lambda),
+                    y: live(lb),
                     series: Some(b),
                 })
                 .collect()
         });
+        (series, markers)
+    }
+
+    /// Chart 3: M_r(λ) versus load for every bearing from the database at the live speed,
+    /// M_r recomputed for the chosen λ from the stored ε and q_r; the live points marked.
+    pub fn mr_chart(&self) -> LineChartData {
+        let lambda = self.lambda;
+        let (series, markers) = self.per_bearing(
+            |r| flexible_deformation_index(r.eps, r.q_r, lambda),
+            |lb| lb.m_r(lambda),
+        );
         LineChartData {
             title: format!(
                 "M_r (λ = {}) versus end load{}",
@@ -522,38 +529,8 @@ impl Board {
 
     /// Chart 4c: T_r(K_i) = K_xx + K_yy (MN/m, log axis) of every bearing versus load.
     pub fn trace_chart(&self) -> LineChartData {
-        let col = self.column();
-        let series = self
-            .bearing_names
-            .iter()
-            .enumerate()
-            .map(|(b, name)| Series {
-                label: name.clone(),
-                points: col
-                    .iter()
-                    .map(|(f, r)| {
-                        (
-                            *f,
-                            r.get(b)
-                                .map_or(f64::NAN, |r| (r.k[0][0] + r.k[1][1]) * 1e-6),
-                        )
-                    })
-                    .collect(),
-                kind: SeriesKind::Line,
-            })
-            .collect();
-        let markers = self.live.as_ref().map_or(Vec::new(), |l| {
-            l.bearings
-                .iter()
-                .enumerate()
-                .map(|(b, lb)| PointMarker {
-                    label: "live point".into(),
-                    x: l.load_n,
-                    y: lb.trace_k() * 1e-6,
-                    series: Some(b),
-                })
-                .collect()
-        });
+        let (series, markers) =
+            self.per_bearing(|r| (r.k[0][0] + r.k[1][1]) * 1e-6, |lb| lb.trace_k() * 1e-6);
         LineChartData {
             title: format!("Support stiffness T_r(K_i){}", self.speed_text()),
             x_label: "end load F (N)".into(),
