@@ -218,12 +218,7 @@ fn modal_default_rig_matches_the_native_analysis() {
 #[wasm_bindgen_test]
 fn js_wrappers_return_objects_and_throw() {
     let c = CASE;
-    let v = web::solve_bearing(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
-    let p_max = js_sys::Reflect::get(&v, &"p_max".into())
-        .unwrap()
-        .as_f64()
-        .unwrap();
-    let native = web::solve_bearing_result(&web::BearingCase {
+    let case = web::BearingCase {
         d: c.0,
         l: c.1,
         c: c.2,
@@ -235,17 +230,53 @@ fn js_wrappers_return_objects_and_throw() {
         tilt_azimuth_deg: c.8,
         n_theta: 72,
         n_z: 15,
-    })
-    .unwrap();
+    };
+    // The JavaScript object the page would pass.
+    let js = |eps: f64| {
+        let o = js_sys::Object::new();
+        for (k, v) in [
+            ("d", c.0),
+            ("l", c.1),
+            ("c", c.2),
+            ("mu", c.3),
+            ("speed_rpm", c.4),
+            ("eps", eps),
+            ("attitude_deg", c.6),
+            ("tilt_deg", c.7),
+            ("tilt_azimuth_deg", c.8),
+            ("n_theta", 72.0),
+            ("n_z", 15.0),
+        ] {
+            js_sys::Reflect::set(&o, &k.into(), &v.into()).unwrap();
+        }
+        o
+    };
+    let v = web::solve_bearing(js(c.5).into()).unwrap();
+    let p_max = js_sys::Reflect::get(&v, &"p_max".into())
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    let native = web::solve_bearing_result(&case).unwrap();
     assert_eq!(p_max, native.p_max);
-    let k = web::bearing_coefficients(c.0, c.1, c.2, c.3, c.4, c.5, c.6, c.7, c.8, 72, 15).unwrap();
+    let k = web::bearing_coefficients(js(c.5).into()).unwrap();
     let kxx = js_sys::Reflect::get(&js_sys::Reflect::get(&k, &"k".into()).unwrap(), &0.into())
         .and_then(|row| js_sys::Reflect::get(&row, &0.into()))
         .unwrap()
         .as_f64()
         .unwrap();
-    assert!(kxx.is_finite() && kxx != 0.0);
-    assert!(web::solve_bearing(c.0, c.1, c.2, c.3, c.4, 1.0, c.6, c.7, c.8, 72, 15).is_err());
+    assert_eq!(
+        kxx,
+        web::bearing_coefficients_result(&case).unwrap().k[0][0]
+    );
+    // Bad film input, a missing field and a misspelled one (= missing) all throw.
+    assert!(web::solve_bearing(js(1.0).into()).is_err());
+    let missing = js(c.5);
+    js_sys::Reflect::delete_property(&missing, &"n_z".into()).unwrap();
+    assert!(web::solve_bearing(missing.into()).is_err());
+    let misspelled = js(c.5);
+    js_sys::Reflect::delete_property(&misspelled, &"l".into()).unwrap();
+    js_sys::Reflect::set(&misspelled, &"length".into(), &c.1.into()).unwrap();
+    assert!(web::bearing_coefficients(misspelled.into()).is_err());
     let modes = web::modal_default_rig(3000.0, 3e6, 300.0, Some(30)).unwrap();
     let arr = js_sys::Array::from(&modes);
     assert_eq!(arr.length() as usize, web::MODES_RETURNED);

@@ -96,7 +96,7 @@ pub fn min_film_thickness(eps: f64, phi_deg: f64, ki: f64, alpha_deg: f64, n: u3
 use crate::film::JournalState;
 use crate::film::{Bearing, DynamicCoefficients, FilmError, FilmSolution, FilmSolver, Grid};
 use crate::rotor::{Assembly, ModalMethod, RotorError, RotorModel, SupportCoefficients, Whirl};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 
 thread_local! {
@@ -124,8 +124,11 @@ fn with_film_solver<T>(
 /// One bearing case as the page passes it: the bearing of diameter `d` (m), length `l` (m),
 /// radial clearance `c` (m), viscosity `mu` (Pa·s) on an `n_theta` × `n_z` grid
 /// (half-Sommerfeld), spinning at `speed_rpm`, with the static journal state of eq. 5 from ε,
-/// attitude φ, inclination γ and its azimuth α (degrees).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// attitude φ, inclination γ and its azimuth α (degrees). From JavaScript an object with
+/// these field names (`{d, l, c, mu, speed_rpm, eps, attitude_deg, tilt_deg,
+/// tilt_azimuth_deg, n_theta, n_z}`); every field is required, so a misspelled one is an
+/// error (other keys are not read).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 pub struct BearingCase {
     /// Journal diameter D (m).
     pub d: f64,
@@ -204,37 +207,13 @@ pub fn solve_bearing_result(case: &BearingCase) -> Result<BearingResult, FilmErr
     with_film_solver(bearing, |s| s.solve(&state, omega).map(|r| (&r).into()))
 }
 
-/// Static Reynolds solve of one bearing (eqs. 7–11): `{force, moment, p_max, h_min,
-/// load_capacity}`. Bad input throws an `Error` with the film error's message.
+/// Static Reynolds solve of one bearing (eqs. 7–11) given a [`BearingCase`] object:
+/// `{force, moment, p_max, h_min, load_capacity}`. Bad input (a missing field, an invalid
+/// film) throws an `Error` with the reason.
 #[wasm_bindgen(js_name = solveBearing)]
-#[allow(clippy::too_many_arguments)]
-pub fn solve_bearing(
-    d: f64,
-    l: f64,
-    c: f64,
-    mu: f64,
-    speed_rpm: f64,
-    eps: f64,
-    attitude_deg: f64,
-    tilt_deg: f64,
-    tilt_azimuth_deg: f64,
-    n_theta: u32,
-    n_z: u32,
-) -> Result<JsValue, JsError> {
-    let r = solve_bearing_result(&BearingCase {
-        d,
-        l,
-        c,
-        mu,
-        speed_rpm,
-        eps,
-        attitude_deg,
-        tilt_deg,
-        tilt_azimuth_deg,
-        n_theta,
-        n_z,
-    })?;
-    Ok(serde_wasm_bindgen::to_value(&r)?)
+pub fn solve_bearing(case: JsValue) -> Result<JsValue, JsError> {
+    let case: BearingCase = serde_wasm_bindgen::from_value(case)?;
+    Ok(serde_wasm_bindgen::to_value(&solve_bearing_result(&case)?)?)
 }
 
 /// What `bearingCoefficients` returns: eq. 16 coefficients, row-major 2 × 2.
@@ -267,36 +246,13 @@ pub fn bearing_coefficients_result(case: &BearingCase) -> Result<CoefficientsRes
 }
 
 /// Stiffness and damping coefficients of one bearing (eq. 16, centred differences):
-/// `{k: [[..],[..]], c: [[..],[..]], load}`. Same inputs as `solveBearing`.
+/// `{k: [[..],[..]], c: [[..],[..]], load}`. Same [`BearingCase`] object as `solveBearing`.
 #[wasm_bindgen(js_name = bearingCoefficients)]
-#[allow(clippy::too_many_arguments)]
-pub fn bearing_coefficients(
-    d: f64,
-    l: f64,
-    c: f64,
-    mu: f64,
-    speed_rpm: f64,
-    eps: f64,
-    attitude_deg: f64,
-    tilt_deg: f64,
-    tilt_azimuth_deg: f64,
-    n_theta: u32,
-    n_z: u32,
-) -> Result<JsValue, JsError> {
-    let r = bearing_coefficients_result(&BearingCase {
-        d,
-        l,
-        c,
-        mu,
-        speed_rpm,
-        eps,
-        attitude_deg,
-        tilt_deg,
-        tilt_azimuth_deg,
-        n_theta,
-        n_z,
-    })?;
-    Ok(serde_wasm_bindgen::to_value(&r)?)
+pub fn bearing_coefficients(case: JsValue) -> Result<JsValue, JsError> {
+    let case: BearingCase = serde_wasm_bindgen::from_value(case)?;
+    Ok(serde_wasm_bindgen::to_value(&bearing_coefficients_result(
+        &case,
+    )?)?)
 }
 
 /// Modes returned by `modalDefaultRig` (the lowest ones; the page shows a few).
