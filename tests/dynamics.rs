@@ -272,6 +272,31 @@ fn sweep(a: f64, b: f64, n: usize) -> Vec<f64> {
     rotorlab::dynamics::linspace(a, b, n).unwrap()
 }
 
+/// The page's Craig–Bampton model of `asm`.
+fn session_model(asm: &Assembly) -> DynamicModel {
+    DynamicModel::craig_bampton(asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[]).unwrap()
+}
+
+/// The default rig on isotropic 3e5 N/m, 300 N s/m springs: its assembly, model, the
+/// springs and the Campbell diagram over 1000–8000 rpm on 141 speeds.
+fn springs_campbell() -> (
+    Assembly,
+    DynamicModel,
+    FixedSource,
+    rotorlab::dynamics::Campbell,
+) {
+    let (asm, mut src) = default_rig_springs(3e5, 300.0);
+    let model = session_model(&asm);
+    let c = campbell(
+        &model,
+        &mut src,
+        &sweep(1000.0, 8000.0, 141),
+        &CampbellOptions::default(),
+    )
+    .unwrap();
+    (asm, model, src, c)
+}
+
 /// Checks every reported critical speed by a fresh solve: the mode most similar to the
 /// reported one has f = Ω/60 to 1e-6.
 fn check_criticals(
@@ -309,17 +334,7 @@ fn check_criticals(
 
 #[test]
 fn critical_speeds_lie_on_the_1x_line() {
-    let (asm, mut src) = default_rig_springs(3e5, 300.0);
-    let model =
-        DynamicModel::craig_bampton(&asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[])
-            .unwrap();
-    let c = campbell(
-        &model,
-        &mut src,
-        &sweep(1000.0, 8000.0, 141),
-        &CampbellOptions::default(),
-    )
-    .unwrap();
+    let (asm, model, mut src, c) = springs_campbell();
     let n = check_criticals(&model, &mut src, &c);
     assert!(n >= 4, "only {n} critical speeds");
     // The labels: FW and BW exist, the rest H1, H2, … in speed order.
@@ -369,17 +384,7 @@ fn critical_speeds_lie_on_the_1x_line() {
 #[test]
 fn neighbouring_fw_and_bw_branches_stay_distinct() {
     // Isotropic 3e5 N/m: the first FW and BW branches run within ~0.2 % of each other.
-    let (asm, mut src) = default_rig_springs(3e5, 300.0);
-    let model =
-        DynamicModel::craig_bampton(&asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[])
-            .unwrap();
-    let c = campbell(
-        &model,
-        &mut src,
-        &sweep(1000.0, 8000.0, 141),
-        &CampbellOptions::default(),
-    )
-    .unwrap();
+    let (_, model, _, c) = springs_campbell();
     let fw = c.branch("FW").unwrap();
     let bw = c.branch("BW").unwrap();
     let gap =
@@ -444,8 +449,7 @@ fn reduced_model_tracks_the_full_one_within_0_01_percent() {
     let table = db.lookup_table().unwrap();
     let asm = &rig.assembly;
     let full = DynamicModel::full(asm);
-    let cb = DynamicModel::craig_bampton(asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[])
-        .unwrap();
+    let cb = session_model(asm);
     let speeds = sweep(1000.0, 8000.0, 15);
     let opts = CampbellOptions::default();
     for load in [0.0, 30.0] {
@@ -474,8 +478,7 @@ fn reduced_model_tracks_the_full_one_within_0_01_percent() {
     // The same with springs where branches cross 1X: the critical speeds agree too.
     let (asm2, mut src) = default_rig_springs(3e5, 300.0);
     let full = DynamicModel::full(&asm2);
-    let cb = DynamicModel::craig_bampton(&asm2, rotorlab::dynamics::session::SESSION_CB_MODES, &[])
-        .unwrap();
+    let cb = session_model(&asm2);
     let speeds = sweep(3500.0, 8000.0, 10);
     let a = campbell(&full, &mut src, &speeds, &opts).unwrap();
     let b = campbell(&cb, &mut src, &speeds, &opts).unwrap();
@@ -584,9 +587,7 @@ fn load_tracking_follows_each_branch_by_cmac() {
     let speeds = sweep(1000.0, 8000.0, 8);
     let db = common::spring_database(names, &loads, &speeds);
     let table = db.lookup_table().unwrap();
-    let model =
-        DynamicModel::craig_bampton(&asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[])
-            .unwrap();
+    let model = session_model(&asm);
     let mut make = |f: f64| -> Result<Box<dyn CoefficientSource + '_>, DynamicsError> {
         Ok(Box::new(TableSource::new(&table, &asm, f, false)?))
     };
