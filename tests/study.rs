@@ -1,6 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! The quick study (`rotorlab study --quick`) on the default rig: the paper's qualitative
-//! claims (issue 9; tolerances in docs/validation.md, "Study").
+//! claims (tolerances in docs/validation.md, "Study").
 
 use rotorlab::equilibrium::Rig;
 use rotorlab::study::{self, report, support, Study, StudyOptions};
@@ -260,7 +260,7 @@ fn synchronous_branches_keep_their_identity_and_respond_branch_dependently() {
     // (bearing stiffness and bearing-location displacement), branch by branch.
     assert!(c.follows_stiffness && c.follows_displacement, "{c:?}");
     assert!(c.pairs_follow_participation, "{c:?}");
-    // Every reported critical speed lies on the 1X line (issue 7's criterion).
+    // Every reported critical speed lies on the 1X line (the rotordynamics criterion for critical speeds).
     for cr in m
         .low
         .all_criticals()
@@ -274,4 +274,66 @@ fn synchronous_branches_keep_their_identity_and_respond_branch_dependently() {
             cr.speed_rpm
         );
     }
+}
+
+/// Compares `actual` with the committed file `tests/snapshots/<name>` byte for byte; with
+/// `ROTORLAB_UPDATE_SNAPSHOTS=1` in the environment it writes `actual` there instead (then
+/// review the diff with `git diff tests/snapshots` and commit it).
+fn assert_snapshot(name: &str, actual: &str) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(name);
+    if std::env::var_os("ROTORLAB_UPDATE_SNAPSHOTS").is_some_and(|v| v == "1") {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, actual).unwrap();
+        return;
+    }
+    let expected = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (create it with ROTORLAB_UPDATE_SNAPSHOTS=1 cargo test --test study)",
+            path.display()
+        )
+    });
+    if expected != actual {
+        let line = expected
+            .lines()
+            .zip(actual.lines())
+            .position(|(a, b)| a != b)
+            .unwrap_or(expected.lines().count().min(actual.lines().count()));
+        panic!(
+            "{} differs from the generated text first at line {}:\n  committed: {:?}\n  generated: {:?}\n\
+             (if the change is intended: ROTORLAB_UPDATE_SNAPSHOTS=1 cargo test --test study, \
+             then review git diff tests/snapshots)",
+            path.display(),
+            line + 1,
+            expected.lines().nth(line),
+            actual.lines().nth(line)
+        );
+    }
+}
+
+#[test]
+fn quick_report_matches_its_committed_snapshot() {
+    // The Markdown and the figures of the quick study, byte for byte. The study is pure and
+    // single-threaded and RunInfo carries no wall time here, so the text is deterministic;
+    // the figures are recorded by size and CRC-32 (tests/snapshots/quick-report-figures.txt)
+    // rather than as 1 MB of SVG.
+    let s = quick();
+    let info = report::RunInfo {
+        command: "rotorlab study --quick".into(),
+        elapsed_s: None,
+        machine: String::new(),
+    };
+    let rep = report::render(s, &info).unwrap();
+    assert_snapshot("quick-report.md", &rep.markdown);
+    let mut figures = String::new();
+    for f in &rep.figures {
+        figures.push_str(&format!(
+            "{} {} bytes crc32 {:08x}\n",
+            f.file_name,
+            f.svg.len(),
+            crc32fast::hash(f.svg.as_bytes())
+        ));
+    }
+    assert_snapshot("quick-report-figures.txt", &figures);
 }
