@@ -6,7 +6,7 @@ use super::axes::{
     check_size, draw_mesh, format_sig, frame, header, no_data, palette, AutoRange, AxisSpec,
     ChartLayout, FrameOpts, Glyph, LegendItem, Pen, PixelRect, INK,
 };
-use super::{csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::{check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
@@ -72,13 +72,11 @@ impl ParticipationData {
     fn validate(&self) -> Result<(), PlotError> {
         for m in &self.measures {
             for s in &m.series {
-                if s.values.len() != self.branches.len() {
-                    return Err(PlotError::Shape {
-                        what: format!("values of '{}' in '{}'", s.label, m.title),
-                        got: s.values.len(),
-                        expected: self.branches.len(),
-                    });
-                }
+                check_len(
+                    || format!("values of '{}' in '{}'", s.label, m.title),
+                    s.values.len(),
+                    self.branches.len(),
+                )?;
             }
         }
         Ok(())

@@ -5,9 +5,9 @@
 use super::axes::{
     check_size, draw_marker, draw_mesh, draw_polyline, format_sig, frame, header, nearest, no_data,
     palette, pixel_runs, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen,
-    Shape, INK, MUTED,
+    Shape, INK, MUTED, WHITE_RGB,
 };
-use super::{csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::{check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
@@ -88,19 +88,14 @@ pub struct CampbellData {
 impl CampbellData {
     fn validate(&self) -> Result<(), PlotError> {
         for b in &self.branches {
-            if b.freq_hz.len() != b.speed_rpm.len() {
-                return Err(PlotError::Shape {
-                    what: format!("frequencies of branch '{}'", b.label),
-                    got: b.freq_hz.len(),
-                    expected: b.speed_rpm.len(),
-                });
-            }
-            if !b.unstable.is_empty() && b.unstable.len() != b.speed_rpm.len() {
-                return Err(PlotError::Shape {
-                    what: format!("unstable flags of branch '{}'", b.label),
-                    got: b.unstable.len(),
-                    expected: b.speed_rpm.len(),
-                });
+            let n = b.speed_rpm.len();
+            check_len(|| format!("frequencies of branch '{}'", b.label), b.freq_hz.len(), n)?;
+            if !b.unstable.is_empty() {
+                check_len(
+                    || format!("unstable flags of branch '{}'", b.label),
+                    b.unstable.len(),
+                    n,
+                )?;
             }
         }
         Ok(())
@@ -132,14 +127,7 @@ impl CampbellData {
                     .map(|(k, c)| (nb + k, 0, c.speed_rpm, c.freq_hz)),
             );
         let near = nearest(layout, px, py, cands)?;
-        let (s, i, x, y, pixel, d) = (
-            near.series,
-            near.index,
-            near.x,
-            near.y,
-            near.pixel,
-            near.dist,
-        );
+        let (s, i, x, y) = (near.series, near.index, near.x, near.y);
         let text = if s < nb {
             let b = &self.branches[s];
             let unstable = b.unstable.get(i).copied().unwrap_or(false);
@@ -161,15 +149,7 @@ impl CampbellData {
                 format_sig(y, 4)
             )
         };
-        Some(HoverHit {
-            series: s,
-            index: i,
-            x,
-            y,
-            pixel,
-            distance_px: d,
-            text,
-        })
+        Some(near.hit(s, text))
     }
 
     /// CSV: `kind,label,whirl,speed_rpm,frequency_hz,unstable`; `kind` is `branch` or
@@ -223,7 +203,6 @@ fn order_name(o: f64) -> String {
 const UNSTABLE: RGBColor = RGBColor(180, 0, 0);
 /// The current-speed marker (Okabe–Ito bluish green).
 const CURRENT: RGBColor = RGBColor(0, 158, 115);
-const WHITE_RGB: RGBColor = RGBColor(255, 255, 255);
 
 /// Pushes sorted label positions apart so that neighbours are at least `gap` px apart.
 pub(crate) fn declutter(mut ys: Vec<(usize, i32)>, gap: i32) -> Vec<(usize, i32)> {
@@ -274,11 +253,7 @@ pub fn draw_campbell<DB: DrawingBackend>(
     if !data.criticals.is_empty() {
         legend.push(LegendItem::new(
             "critical speed",
-            Glyph::Marker {
-                shape: Shape::Circle,
-                fill: WHITE_RGB,
-                edge: INK,
-            },
+            Glyph::open_marker(Shape::Circle),
         ));
     }
     let current = data
@@ -363,8 +338,24 @@ pub fn draw_campbell<DB: DrawingBackend>(
     draw_mesh(&mut fr, &pen, &x_axis, &y_axis, opts)?;
     let layout = fr.layout;
     let scr = &hd.screen;
+    draw_excitations(scr, &layout, data, &x_axis, &y_axis, style)?;
+    if let Some(x) = current {
+        draw_current_speed(scr, &pen, &hd.body, &layout, x, &y_axis)?;
+    }
+    draw_branches(scr, &pen, &layout, data)?;
+    draw_criticals(scr, &pen, &hd.body, &layout, data)?;
+    Ok(layout)
+}
 
-    // Excitation lines, clipped to the frequency range.
+/// The excitation lines f = order · Ω/60, clipped to the frequency range.
+fn draw_excitations<DB: DrawingBackend>(
+    scr: &DrawingArea<DB, Shift>,
+    layout: &ChartLayout,
+    data: &CampbellData,
+    x_axis: &AxisSpec,
+    y_axis: &AxisSpec,
+    style: &Style,
+) -> Result<(), PlotError> {
     let (x_lo, x_hi) = (x_axis.lo.min(x_axis.hi), x_axis.lo.max(x_axis.hi));
     let y_hi = y_axis.lo.max(y_axis.hi);
     for &o in &data.excitation_orders {
@@ -387,45 +378,65 @@ pub fn draw_campbell<DB: DrawingBackend>(
         }
     }
 
-    // The current speed: a vertical line over the whole frequency range, labelled at the top.
-    if let Some(x) = current {
-        let (y_lo, y_hi) = (y_axis.lo.min(y_axis.hi), y_axis.lo.max(y_axis.hi));
-        if let (Some(a), Some(b)) = (layout.px(x, y_lo), layout.px(x, y_hi)) {
-            draw_polyline(
-                scr,
-                vec![a, b],
-                CURRENT,
-                style.stroke(1.5),
-                Some((style.pxi(3.0), style.pxi(3.0))),
-            )?;
-            let text = format!("now {x:.0} rpm");
-            let (tw, _) = pen.measure(&hd.body, &text, 0.85)?;
-            let right = b.0 + style.pxi(4.0) + tw as i32 <= layout.plot.x1;
-            pen.draw_text(
-                scr,
-                &text,
-                (
-                    if right {
-                        b.0 + style.pxi(4.0)
-                    } else {
-                        b.0 - style.pxi(4.0)
-                    },
-                    b.1 + style.pxi(2.0),
-                ),
-                0.85,
-                CURRENT,
-                if right { HPos::Left } else { HPos::Right },
-                VPos::Top,
-            )?;
-        }
-    }
+    Ok(())
+}
 
-    // Branches.
+/// The current speed: a vertical line over the whole frequency range, labelled at the top.
+fn draw_current_speed<DB: DrawingBackend>(
+    scr: &DrawingArea<DB, Shift>,
+    pen: &Pen,
+    body: &DrawingArea<DB, Shift>,
+    layout: &ChartLayout,
+    x: f64,
+    y_axis: &AxisSpec,
+) -> Result<(), PlotError> {
+    let style = pen.style;
+    let (y_lo, y_hi) = (y_axis.lo.min(y_axis.hi), y_axis.lo.max(y_axis.hi));
+    if let (Some(a), Some(b)) = (layout.px(x, y_lo), layout.px(x, y_hi)) {
+        draw_polyline(
+            scr,
+            vec![a, b],
+            CURRENT,
+            style.stroke(1.5),
+            Some((style.pxi(3.0), style.pxi(3.0))),
+        )?;
+        let text = format!("now {x:.0} rpm");
+        let (tw, _) = pen.measure(body, &text, 0.85)?;
+        let right = b.0 + style.pxi(4.0) + tw as i32 <= layout.plot.x1;
+        pen.draw_text(
+            scr,
+            &text,
+            (
+                if right {
+                    b.0 + style.pxi(4.0)
+                } else {
+                    b.0 - style.pxi(4.0)
+                },
+                b.1 + style.pxi(2.0),
+            ),
+            0.85,
+            CURRENT,
+            if right { HPos::Left } else { HPos::Right },
+            VPos::Top,
+        )?;
+    }
+    Ok(())
+}
+
+/// The branches (single points as dots), their unstable points and their names at the
+/// right end, pushed apart vertically.
+fn draw_branches<DB: DrawingBackend>(
+    scr: &DrawingArea<DB, Shift>,
+    pen: &Pen,
+    layout: &ChartLayout,
+    data: &CampbellData,
+) -> Result<(), PlotError> {
+    let style = pen.style;
     let lw = style.stroke(2.0);
     let mut ends = vec![];
     for (k, b) in data.branches.iter().enumerate() {
         let runs = pixel_runs(
-            &layout,
+            layout,
             b.speed_rpm.iter().copied().zip(b.freq_hz.iter().copied()),
         );
         for run in &runs {
@@ -486,8 +497,19 @@ pub fn draw_campbell<DB: DrawingBackend>(
             VPos::Center,
         )?;
     }
+    Ok(())
+}
 
-    // Critical speeds: marker and a label placed in the first free row above it.
+/// Critical speeds: marker and a label placed in the first free row above it.
+fn draw_criticals<DB: DrawingBackend>(
+    scr: &DrawingArea<DB, Shift>,
+    pen: &Pen,
+    body: &DrawingArea<DB, Shift>,
+    layout: &ChartLayout,
+    data: &CampbellData,
+) -> Result<(), PlotError> {
+    let style = pen.style;
+    let finite = |x: f64, y: f64| x.is_finite() && y.is_finite();
     let mut boxes: Vec<(i32, i32, i32, i32)> = vec![];
     let mut crit: Vec<&CriticalSpeed> = data
         .criticals
@@ -515,7 +537,7 @@ pub fn draw_campbell<DB: DrawingBackend>(
             if c.label.is_empty() { "" } else { " " },
             c.speed_rpm
         );
-        let (tw, _) = pen.measure(&hd.body, &text, 0.9)?;
+        let (tw, _) = pen.measure(body, &text, 0.9)?;
         let tw = tw as i32;
         let mut x0 = p.0 - tw / 2;
         x0 = x0.clamp(
@@ -557,7 +579,7 @@ pub fn draw_campbell<DB: DrawingBackend>(
         }
         pen.draw_text(scr, &text, (x0, yb), 0.9, INK, HPos::Left, VPos::Bottom)?;
     }
-    Ok(layout)
+    Ok(())
 }
 
 #[cfg(test)]

@@ -4,10 +4,12 @@
 use super::axes::{
     check_size, draw_marker, draw_mesh, draw_polyline, frame, header, nearest, no_data, palette,
     pixel_runs, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen, PixelRect,
-    Shape, INK,
+    Shape, INK, WHITE_RGB,
 };
 use super::colormap::{rasterize_grid, viridis, RgbaImage};
-use super::{csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::{
+    check_increasing, check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style,
+};
 use crate::plot::axes::format_sig;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -75,21 +77,13 @@ fn axis_label(symbol: &str, unit: &str) -> String {
 impl PressureMapData {
     fn validate(&self) -> Result<(), PlotError> {
         let (nt, nz) = (self.theta_deg.len(), self.z.len());
-        if self.values.len() != nt * nz {
-            return Err(PlotError::Shape {
-                what: "pressure values (nθ × nz)".to_string(),
-                got: self.values.len(),
-                expected: nt * nz,
-            });
-        }
-        for (name, nodes) in [("theta_deg", &self.theta_deg), ("z", &self.z)] {
-            if nodes.iter().any(|v| !v.is_finite()) || nodes.windows(2).any(|w| w[1] <= w[0]) {
-                return Err(PlotError::InvalidData(format!(
-                    "{name} must be finite and strictly increasing"
-                )));
-            }
-        }
-        Ok(())
+        check_len(
+            || "pressure values (nθ × nz)".to_string(),
+            self.values.len(),
+            nt * nz,
+        )?;
+        check_increasing("theta_deg", &self.theta_deg)?;
+        check_increasing("z", &self.z)
     }
 
     /// The colour-bar range: the finite min and max, widened when equal; `None` when
@@ -253,7 +247,6 @@ fn nearest_index(nodes: &[f64], v: f64) -> usize {
         .unwrap_or(0)
 }
 
-const WHITE_RGB: RGBColor = RGBColor(255, 255, 255);
 
 fn theta_axis(t0: f64, t1: f64, plot_w_css: f64) -> AxisSpec {
     let span = t1 - t0;
@@ -286,21 +279,13 @@ pub fn draw_pressure_map<DB: DrawingBackend>(
     if let Some(m) = &p_max {
         legend.push(LegendItem::new(
             m.label.clone(),
-            Glyph::Marker {
-                shape: Shape::Triangle,
-                fill: WHITE_RGB,
-                edge: INK,
-            },
+            Glyph::open_marker(Shape::Triangle),
         ));
     }
     if let Some(m) = &data.h_min {
         legend.push(LegendItem::new(
             m.label.clone(),
-            Glyph::Marker {
-                shape: Shape::Circle,
-                fill: WHITE_RGB,
-                edge: INK,
-            },
+            Glyph::open_marker(Shape::Circle),
         ));
     }
     let hd = header(area, &pen, &data.title, &legend, true)?;
@@ -494,13 +479,11 @@ pub struct FilmThicknessData {
 impl FilmThicknessData {
     fn validate(&self) -> Result<(), PlotError> {
         for s in &self.stations {
-            if s.h.len() != self.theta_deg.len() {
-                return Err(PlotError::Shape {
-                    what: format!("film thickness of station '{}'", s.label),
-                    got: s.h.len(),
-                    expected: self.theta_deg.len(),
-                });
-            }
+            check_len(
+                || format!("film thickness of station '{}'", s.label),
+                s.h.len(),
+                self.theta_deg.len(),
+            )?;
         }
         Ok(())
     }
@@ -514,29 +497,14 @@ impl FilmThicknessData {
                 .map(move |(i, (h, t))| (s, i, *t, *h))
         });
         let near = nearest(layout, px, py, cands)?;
-        let (s, i, x, y, pixel, d) = (
-            near.series,
-            near.index,
+        let text = format!(
+            "{}: θ = {:.1}°, {} = {}",
+            self.stations[near.series].label,
             near.x,
-            near.y,
-            near.pixel,
-            near.dist,
+            self.h_label,
+            format_sig(near.y, 4)
         );
-        Some(HoverHit {
-            series: s,
-            index: i,
-            x,
-            y,
-            pixel,
-            distance_px: d,
-            text: format!(
-                "{}: θ = {:.1}°, {} = {}",
-                self.stations[s].label,
-                x,
-                self.h_label,
-                format_sig(y, 4)
-            ),
-        })
+        Some(near.hit(near.series, text))
     }
 
     /// CSV: `station,theta (deg),<h_label>`.
@@ -586,11 +554,7 @@ pub fn draw_film_thickness<DB: DrawingBackend>(
     if let Some(m) = &data.h_min {
         legend.push(LegendItem::new(
             m.label.clone(),
-            Glyph::Marker {
-                shape: Shape::Circle,
-                fill: WHITE_RGB,
-                edge: INK,
-            },
+            Glyph::open_marker(Shape::Circle),
         ));
     }
     let hd = header(area, &pen, &data.title, &legend, true)?;

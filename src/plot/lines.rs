@@ -98,35 +98,21 @@ impl LineChartData {
             )
             .filter(|c| self.usable(c.3));
         let near = nearest(layout, px, py, cands)?;
-        let (s, i, x, y, pixel, d) = (
-            near.series,
-            near.index,
-            near.x,
-            near.y,
-            near.pixel,
-            near.dist,
-        );
+        let s = near.series;
         let label = if s < n {
             &self.series[s].label
         } else {
             &self.markers[s - n].label
         };
-        Some(HoverHit {
-            series: s,
-            index: i,
-            x,
-            y,
-            pixel,
-            distance_px: d,
-            text: format!(
-                "{}: {} = {}, {} = {}",
-                label,
-                self.x_label,
-                format_sig(x, 4),
-                self.y_label,
-                format_sig(y, 4)
-            ),
-        })
+        let text = format!(
+            "{}: {} = {}, {} = {}",
+            label,
+            self.x_label,
+            format_sig(near.x, 4),
+            self.y_label,
+            format_sig(near.y, 4)
+        );
+        Some(near.hit(s, text))
     }
 
     /// CSV: `kind,series,<x_label>,<y_label>`; `kind` is `series` or `marker`.

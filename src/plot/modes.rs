@@ -5,7 +5,7 @@ use super::axes::{
     check_size, draw_mesh, draw_polyline, format_sig, frame, header, nearest, no_data, palette,
     pixel_runs, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen, MUTED,
 };
-use super::{csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::{check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
@@ -85,13 +85,11 @@ impl ModeShapeData {
         for b in &self.branches {
             for s in &b.shapes {
                 for (comp, v) in [("x", &s.x), ("y", &s.y)] {
-                    if v.len() != n {
-                        return Err(PlotError::Shape {
-                            what: format!("{comp} of mode '{}' / '{}'", b.label, s.label),
-                            got: v.len(),
-                            expected: n,
-                        });
-                    }
+                    check_len(
+                        || format!("{comp} of mode '{}' / '{}'", b.label, s.label),
+                        v.len(),
+                        n,
+                    )?;
                 }
             }
         }
@@ -132,30 +130,16 @@ impl ModeShapeData {
             xs.chain(ys)
         });
         let near = nearest(lay, px, py, cands)?;
-        let (c, i, x, y, pixel, d) = (
-            near.series,
-            near.index,
-            near.x,
-            near.y,
-            near.pixel,
-            near.dist,
-        );
+        let c = near.series;
         let shape = &branch.shapes[c / 2];
-        Some(HoverHit {
-            series: b,
-            index: i,
-            x,
-            y,
-            pixel,
-            distance_px: d,
-            text: format!(
-                "{}, {}: z = {} mm, {}",
-                branch.label,
-                curve_name(if c % 2 == 0 { "x" } else { "y" }, &shape.label),
-                format_sig(x, 4),
-                format_sig(y, 3)
-            ),
-        })
+        let text = format!(
+            "{}, {}: z = {} mm, {}",
+            branch.label,
+            curve_name(if c % 2 == 0 { "x" } else { "y" }, &shape.label),
+            format_sig(near.x, 4),
+            format_sig(near.y, 3)
+        );
+        Some(near.hit(b, text))
     }
 
     /// CSV: `kind,branch,label,z_mm,x,y`; `kind` is `shape`, `support` or `disk`.
@@ -299,41 +283,7 @@ pub fn draw_mode_shapes<DB: DrawingBackend>(
         if let (Some(a), Some(c)) = (lay.px(x_axis.lo, 0.0), lay.px(x_axis.hi, 0.0)) {
             draw_polyline(&hd.screen, vec![a, c], MUTED, 1, None)?;
         }
-        for s in &data.supports {
-            if let Some(px) = lay.x.px_i32(s.z_mm) {
-                draw_polyline(
-                    &hd.screen,
-                    vec![(px, lay.plot.y0), (px, lay.plot.y1 - 1)],
-                    MUTED,
-                    style.stroke(1.0),
-                    Some((style.pxi(3.0), style.pxi(3.0))),
-                )?;
-                pen.draw_text(
-                    &hd.screen,
-                    &s.label,
-                    (px, lay.plot.y0 - style.pxi(2.0)),
-                    0.8,
-                    MUTED,
-                    HPos::Center,
-                    VPos::Bottom,
-                )?;
-            }
-        }
-        if b == 0 {
-            for d in &data.disks {
-                if let Some(px) = lay.x.px_i32(d.z_mm) {
-                    pen.draw_text(
-                        &hd.screen,
-                        &d.label,
-                        (px, lay.plot.y0 - style.pxi(2.0)),
-                        0.8,
-                        RGBColor(150, 150, 150),
-                        HPos::Center,
-                        VPos::Bottom,
-                    )?;
-                }
-            }
-        }
+        draw_stations(&hd.screen, &pen, &lay, data, b == 0)?;
         for s in &branch.shapes {
             let k = states.iter().position(|l| *l == s.label).unwrap_or(0);
             for (vals, is_y) in [(&s.x, false), (&s.y, true)] {
@@ -349,4 +299,52 @@ pub fn draw_mode_shapes<DB: DrawingBackend>(
     }
     let _ = bw;
     Ok(ModeShapeLayout { panels })
+}
+
+/// The supports (dashed vertical lines, labelled above the panel) and, on the first panel,
+/// the disk labels.
+fn draw_stations<DB: DrawingBackend>(
+    screen: &DrawingArea<DB, Shift>,
+    pen: &Pen,
+    lay: &ChartLayout,
+    data: &ModeShapeData,
+    first: bool,
+) -> Result<(), PlotError> {
+    let style = pen.style;
+    for s in &data.supports {
+        if let Some(px) = lay.x.px_i32(s.z_mm) {
+            draw_polyline(
+                screen,
+                vec![(px, lay.plot.y0), (px, lay.plot.y1 - 1)],
+                MUTED,
+                style.stroke(1.0),
+                Some((style.pxi(3.0), style.pxi(3.0))),
+            )?;
+            pen.draw_text(
+                screen,
+                &s.label,
+                (px, lay.plot.y0 - style.pxi(2.0)),
+                0.8,
+                MUTED,
+                HPos::Center,
+                VPos::Bottom,
+            )?;
+        }
+    }
+    if first {
+        for d in &data.disks {
+            if let Some(px) = lay.x.px_i32(d.z_mm) {
+                pen.draw_text(
+                    screen,
+                    &d.label,
+                    (px, lay.plot.y0 - style.pxi(2.0)),
+                    0.8,
+                    RGBColor(150, 150, 150),
+                    HPos::Center,
+                    VPos::Bottom,
+                )?;
+            }
+        }
+    }
+    Ok(())
 }

@@ -7,7 +7,9 @@ use super::axes::{
     palette, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen, Shape, INK,
     MUTED,
 };
-use super::{csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::{
+    check_increasing, check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style,
+};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
@@ -105,20 +107,9 @@ impl RotorSketchData {
     fn validate(&self) -> Result<(), PlotError> {
         let n = self.z_mm.len();
         for (what, v) in [("x_um", &self.x_um), ("y_um", &self.y_um)] {
-            if v.len() != n {
-                return Err(PlotError::Shape {
-                    what: what.to_string(),
-                    got: v.len(),
-                    expected: n,
-                });
-            }
+            check_len(|| what.to_string(), v.len(), n)?;
         }
-        if self.z_mm.iter().any(|z| !z.is_finite()) || self.z_mm.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(PlotError::InvalidData(
-                "z_mm must be finite and strictly increasing".to_string(),
-            ));
-        }
-        Ok(())
+        check_increasing("z_mm", &self.z_mm)
     }
 
     fn interp(&self, v: &[f64], z: f64) -> Option<f64> {
@@ -155,28 +146,13 @@ impl RotorSketchData {
                 .enumerate()
                 .map(|(i, (z, v))| (s, i, *z, *v));
             let near = nearest(&lay, px, py, cands)?;
-            let (_, i, x, y, pixel, d) = (
-                near.series,
-                near.index,
-                near.x,
-                near.y,
-                near.pixel,
-                near.dist,
+            let text = format!(
+                "z = {} mm: {} = {} µm",
+                format_sig(near.x, 4),
+                name,
+                format_sig(near.y, 3)
             );
-            return Some(HoverHit {
-                series: s,
-                index: i,
-                x,
-                y,
-                pixel,
-                distance_px: d,
-                text: format!(
-                    "z = {} mm: {} = {} µm",
-                    format_sig(x, 4),
-                    name,
-                    format_sig(y, 3)
-                ),
-            });
+            return Some(near.hit(s, text));
         }
         for (j, (lay, jr)) in layout.journals.iter().zip(&self.journals).enumerate() {
             if !lay.plot.contains(px, py) {
@@ -209,78 +185,39 @@ impl RotorSketchData {
     /// `node`, `disk`, `support` or `journal`, unused fields empty.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("kind,label,z_mm,x_um,y_um,xi,eta,kx,ky,width_mm,diameter_mm\n");
-        let e = String::new;
+        // One row: kind, label, then the values of z_mm (0), x_um, y_um, xi, eta, kx, ky,
+        // width_mm, diameter_mm (8); None: an empty field.
+        let mut row = |kind: &str, label: &str, values: [Option<f64>; 9]| {
+            let mut fields = vec![kind.to_string(), csv_field(label)];
+            fields.extend(values.iter().map(|v| v.map_or_else(String::new, csv_num)));
+            csv_line(&mut out, &fields);
+        };
+        let none = [None; 9];
         for (i, z) in self.z_mm.iter().enumerate() {
-            csv_line(
-                &mut out,
-                &[
-                    "node".into(),
-                    e(),
-                    csv_num(*z),
-                    csv_num(self.x_um.get(i).copied().unwrap_or(f64::NAN)),
-                    csv_num(self.y_um.get(i).copied().unwrap_or(f64::NAN)),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    csv_num(self.shaft_diameter_mm),
-                ],
-            );
+            let at = |v: &[f64]| Some(v.get(i).copied().unwrap_or(f64::NAN));
+            let mut v = none;
+            v[0] = Some(*z);
+            v[1] = at(&self.x_um);
+            v[2] = at(&self.y_um);
+            v[8] = Some(self.shaft_diameter_mm);
+            row("node", "", v);
         }
         for d in &self.disks {
-            csv_line(
-                &mut out,
-                &[
-                    "disk".into(),
-                    csv_field(&d.label),
-                    csv_num(d.z_mm),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    csv_num(d.width_mm),
-                    csv_num(d.diameter_mm),
-                ],
-            );
+            let mut v = none;
+            v[0] = Some(d.z_mm);
+            v[7] = Some(d.width_mm);
+            v[8] = Some(d.diameter_mm);
+            row("disk", &d.label, v);
         }
         for s in &self.supports {
-            csv_line(
-                &mut out,
-                &[
-                    "support".into(),
-                    csv_field(&s.label),
-                    csv_num(s.z_mm),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                    e(),
-                ],
-            );
+            let mut v = none;
+            v[0] = Some(s.z_mm);
+            row("support", &s.label, v);
         }
         for j in &self.journals {
-            csv_line(
-                &mut out,
-                &[
-                    "journal".into(),
-                    csv_field(&j.label),
-                    e(),
-                    e(),
-                    e(),
-                    csv_num(j.xi),
-                    csv_num(j.eta),
-                    csv_num(j.kx),
-                    csv_num(j.ky),
-                    e(),
-                    e(),
-                ],
-            );
+            let mut v = none;
+            v[3..7].copy_from_slice(&[Some(j.xi), Some(j.eta), Some(j.kx), Some(j.ky)]);
+            row("journal", &j.label, v);
         }
         out
     }
@@ -513,7 +450,21 @@ fn shaft_panel<DB: DrawingBackend>(
             VPos::Bottom,
         )?;
     }
-    // Disks centred on the deflected line.
+    draw_disks(screen, pen, &lay, data, vals, (px_per_mm, g))?;
+    Ok(lay)
+}
+
+/// The disks, centred on the deflected line: `px_per_mm` along the axis, `g` px per mm of
+/// radius (see [`shaft_panel`]).
+fn draw_disks<DB: DrawingBackend>(
+    screen: &DrawingArea<DB, Shift>,
+    pen: &Pen,
+    lay: &ChartLayout,
+    data: &RotorSketchData,
+    vals: &[f64],
+    (px_per_mm, g): (f64, f64),
+) -> Result<(), PlotError> {
+    let style = pen.style;
     for d in &data.disks {
         let Some(v) = data.interp(vals, d.z_mm) else {
             continue;
@@ -545,7 +496,7 @@ fn shaft_panel<DB: DrawingBackend>(
             VPos::Bottom,
         )?;
     }
-    Ok(lay)
+    Ok(())
 }
 
 fn journal_panel<DB: DrawingBackend>(

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::StudyError;
-use crate::equilibrium::{BearingState, EquilibriumState, PointOptions, Rig};
+use crate::equilibrium::{BearingState, EquilibriumState, HydrodynamicFilms, PointOptions, Rig};
 use crate::film::JournalState;
 use crate::plot::{DiskSketch, JournalSketch, RotorSketchData, SketchPlanes, SupportSketch};
 
@@ -197,30 +197,7 @@ pub fn find_m_r(
         &field_opts,
     )?;
     let bearing = shown.bearings[journal].clone();
-    let solver = films.solver(journal);
-    let theta_deg: Vec<f64> = solver
-        .theta_nodes()
-        .iter()
-        .map(|t| t.to_degrees())
-        .collect();
-    let z_mm: Vec<f64> = solver.z_nodes_m().iter().map(|z| z * 1e3).collect();
-    let b = films.bearing(journal).clone();
-    let js = JournalState::from_polar(
-        bearing.eccentricity,
-        bearing.attitude_rad,
-        bearing.inclination_rad,
-        bearing.inclination_azimuth_rad,
-    );
-    let film_stations = [-0.5, 0.0, 0.5]
-        .iter()
-        .map(|&zs| {
-            let h = theta_deg
-                .iter()
-                .map(|t| js.film(&b, t.to_radians(), zs))
-                .collect();
-            (zs, h)
-        })
-        .collect();
+    let (theta_deg, z_mm, film_stations) = film_grid(&mut films, journal, &bearing);
     let sketch = sketch_of(
         rig,
         &shown,
@@ -245,4 +222,39 @@ pub fn find_m_r(
         },
         Some(continuation),
     ))
+}
+
+/// The solver's θ (degrees) and z (mm) nodes of `journal`, and H(θ) of eq. 7 at
+/// z* = −½, 0, +½ for the journal's `bearing` state.
+#[allow(clippy::type_complexity)]
+fn film_grid(
+    films: &mut HydrodynamicFilms,
+    journal: usize,
+    bearing: &BearingState,
+) -> (Vec<f64>, Vec<f64>, Vec<(f64, Vec<f64>)>) {
+    let solver = films.solver(journal);
+    let theta_deg: Vec<f64> = solver
+        .theta_nodes()
+        .iter()
+        .map(|t| t.to_degrees())
+        .collect();
+    let z_mm: Vec<f64> = solver.z_nodes_m().iter().map(|z| z * 1e3).collect();
+    let b = films.bearing(journal).clone();
+    let js = JournalState::from_polar(
+        bearing.eccentricity,
+        bearing.attitude_rad,
+        bearing.inclination_rad,
+        bearing.inclination_azimuth_rad,
+    );
+    let film_stations = [-0.5, 0.0, 0.5]
+        .iter()
+        .map(|&zs| {
+            let h = theta_deg
+                .iter()
+                .map(|t| js.film(&b, t.to_radians(), zs))
+                .collect();
+            (zs, h)
+        })
+        .collect();
+    (theta_deg, z_mm, film_stations)
 }

@@ -328,6 +328,81 @@ pub fn build_database(
     Ok(db)
 }
 
+/// M_r of journal `j` at which its K_xy changes sign along the load column `col`.
+fn kxy_sign_changes(col: &LoadColumn, j: usize) -> Vec<f64> {
+    let pts: Vec<(f64, f64)> = (0..col.loads_n.len())
+        .filter_map(|i| col.at(i, j).map(|r| (r.m_r, r.k[0][1])))
+        .collect();
+    support::sign_changes(&pts)
+}
+
+/// Fig. 9's states, each target continued from the previous one, and K_xy of J4 at each.
+fn fig9_states(
+    rig: &Rig,
+    j4: usize,
+    opts: &StudyOptions,
+    progress: &mut dyn FnMut(&str),
+    solved: &mut usize,
+) -> Result<(Vec<FilmCase>, Vec<f64>), StudyError> {
+    let p = &opts.point;
+    let mut fig9 = Vec::new();
+    let mut fig9_kxy_j4 = Vec::new();
+    let mut cont = None;
+    for &t in &opts.fig9_targets {
+        progress(&format!("Fig. 9: J4 at M_r = {t}"));
+        let (case, next) = find_m_r(
+            rig,
+            j4,
+            opts.fig9_speed_rpm,
+            t,
+            cont.take(),
+            opts.fig9_step_n,
+            opts.fig9_max_load_n,
+            opts.fig9_tol,
+            p,
+        )?;
+        *solved += case.evaluations;
+        fig9_kxy_j4.push(case.bearing.k[0][1]);
+        cont = next;
+        fig9.push(case);
+    }
+    Ok((fig9, fig9_kxy_j4))
+}
+
+/// Figs. 10–11 for J4 up to the largest Fig. 9 load at the coefficient speed, when that
+/// exceeds the load range, and the M_r of J4 at which its K_xy changes sign along it.
+fn j4_extension(
+    rig: &Rig,
+    j4: usize,
+    fig9: &[FilmCase],
+    opts: &StudyOptions,
+    progress: &mut dyn FnMut(&str),
+    solved: &mut usize,
+) -> Result<(Option<LoadColumn>, Vec<f64>), StudyError> {
+    let p = &opts.point;
+    let f_ext = fig9
+        .iter()
+        .filter(|c| c.speed_rpm == opts.coefficient_speed_rpm)
+        .map(|c| c.load_n)
+        .fold(f64::NAN, f64::max);
+    let last_load = opts.loads_n.last().copied().unwrap_or(0.0);
+    let j4_extended = if f_ext > last_load {
+        progress(&format!("Figs. 10–11: J4 up to F = {f_ext:.1} N"));
+        let n = opts.loads_n.len().max(2);
+        let loads = linspace(opts.loads_n[0], f_ext, 2 * n);
+        let c = support::solve_column(rig, &loads, opts.coefficient_speed_rpm, p)?;
+        *solved += c.loads_n.len();
+        Some(c)
+    } else {
+        None
+    };
+    let kxy_sign_changes_j4_extended = j4_extended
+        .as_ref()
+        .map(|c| kxy_sign_changes(c, j4))
+        .unwrap_or_default();
+    Ok((j4_extended, kxy_sign_changes_j4_extended))
+}
+
 /// Runs the study on `rig`. `database`: a database of this rig (with a description of its
 /// source) for λ_RMS, the converged fraction and the M_r ranges over speed; without one, a
 /// database on `opts.database_grid` is built. `progress` receives one line per step.
@@ -363,61 +438,11 @@ pub fn run(
         }
     };
     let trace_changes = TraceChanges::of(&coefficients);
-    let kxy: Vec<(f64, f64)> = coefficients
-        .loads_n
-        .iter()
-        .enumerate()
-        .filter_map(|(i, _)| coefficients.at(i, j4).map(|r| (r.m_r, r.k[0][1])))
-        .collect();
-    let kxy_sign_changes_j4 = support::sign_changes(&kxy);
+    let kxy_sign_changes_j4 = kxy_sign_changes(&coefficients, j4);
 
-    let mut fig9 = Vec::new();
-    let mut fig9_kxy_j4 = Vec::new();
-    let mut cont = None;
-    for &t in &opts.fig9_targets {
-        progress(&format!("Fig. 9: J4 at M_r = {t}"));
-        let (case, next) = find_m_r(
-            rig,
-            j4,
-            opts.fig9_speed_rpm,
-            t,
-            cont.take(),
-            opts.fig9_step_n,
-            opts.fig9_max_load_n,
-            opts.fig9_tol,
-            p,
-        )?;
-        solved += case.evaluations;
-        fig9_kxy_j4.push(case.bearing.k[0][1]);
-        cont = next;
-        fig9.push(case);
-    }
-
-    let f_ext = fig9
-        .iter()
-        .filter(|c| c.speed_rpm == opts.coefficient_speed_rpm)
-        .map(|c| c.load_n)
-        .fold(f64::NAN, f64::max);
-    let last_load = opts.loads_n.last().copied().unwrap_or(0.0);
-    let j4_extended = if f_ext > last_load {
-        progress(&format!("Figs. 10–11: J4 up to F = {f_ext:.1} N"));
-        let n = opts.loads_n.len().max(2);
-        let loads = linspace(opts.loads_n[0], f_ext, 2 * n);
-        let c = support::solve_column(rig, &loads, opts.coefficient_speed_rpm, p)?;
-        solved += c.loads_n.len();
-        Some(c)
-    } else {
-        None
-    };
-    let kxy_sign_changes_j4_extended = j4_extended
-        .as_ref()
-        .map(|c| {
-            let pts: Vec<(f64, f64)> = (0..c.loads_n.len())
-                .filter_map(|i| c.at(i, j4).map(|r| (r.m_r, r.k[0][1])))
-                .collect();
-            support::sign_changes(&pts)
-        })
-        .unwrap_or_default();
+    let (fig9, fig9_kxy_j4) = fig9_states(rig, j4, opts, progress, &mut solved)?;
+    let (j4_extended, kxy_sign_changes_j4_extended) =
+        j4_extension(rig, j4, &fig9, opts, progress, &mut solved)?;
 
     progress("Fig. 12: first synchronous critical speed");
     let f0 = opts.loads_n.first().copied().unwrap_or(0.0);
