@@ -89,7 +89,11 @@ impl CampbellData {
     fn validate(&self) -> Result<(), PlotError> {
         for b in &self.branches {
             let n = b.speed_rpm.len();
-            check_len(|| format!("frequencies of branch '{}'", b.label), b.freq_hz.len(), n)?;
+            check_len(
+                || format!("frequencies of branch '{}'", b.label),
+                b.freq_hz.len(),
+                n,
+            )?;
             if !b.unstable.is_empty() {
                 check_len(
                     || format!("unstable flags of branch '{}'", b.label),

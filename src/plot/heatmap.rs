@@ -247,7 +247,6 @@ fn nearest_index(nodes: &[f64], v: f64) -> usize {
         .unwrap_or(0)
 }
 
-
 fn theta_axis(t0: f64, t1: f64, plot_w_css: f64) -> AxisSpec {
     let span = t1 - t0;
     let step = if span >= 180.0 {

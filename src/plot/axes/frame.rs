@@ -1,10 +1,10 @@
 //! The chart frame: a plotters chart whose plotting area and mapping match our
 //! [`ChartLayout`], its mesh (axes, ticks, labels, grid), and the minimum-size check.
 
+use super::super::{PlotError, Style};
 use super::layout::{AxisMap, ChartLayout, PixelRect};
 use super::style::{Pen, GRID, INK};
 use super::ticks::{AxisSpec, Coord};
-use super::super::{PlotError, Style};
 use plotters::prelude::*;
 
 /// Options for one chart frame.

@@ -13,10 +13,8 @@ mod style;
 mod ticks;
 
 pub(crate) use frame::{check_size, draw_mesh, frame, FrameOpts};
-pub use layout::{AxisMap, ChartLayout, PixelRect};
 pub(crate) use layout::{nearest, pixel_runs};
+pub use layout::{AxisMap, ChartLayout, PixelRect};
 pub(crate) use legend::{header, no_data, Glyph, LegendItem};
-pub(crate) use style::{
-    draw_marker, draw_polyline, palette, Pen, Shape, INK, MUTED, WHITE_RGB,
-};
+pub(crate) use style::{draw_marker, draw_polyline, palette, Pen, Shape, INK, MUTED, WHITE_RGB};
 pub(crate) use ticks::{format_sig, nice_step, AutoRange, AxisSpec};

@@ -292,5 +292,4 @@ fn modal(md: &mut String, s: &Study) {
             );
         }
     }
-
 }

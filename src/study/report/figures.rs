@@ -1,16 +1,16 @@
 //! The report's SVG figures (Figs. 8–15), drawn with the page's plot functions.
 
 use super::{Figure, OVERSAMPLE};
-use crate::study::journal_index;
-use crate::study::modal::ModalStudy;
-use crate::study::support::{dimensionless, trace_k, LoadColumn};
-use crate::study::{Study, StudyError};
 use crate::plot::svg::{pressure_map_svg, render_svg_oversampled};
 use crate::plot::{
     draw_campbell, draw_film_thickness, draw_line_chart, draw_mode_shapes, draw_participation,
     draw_rotor_sketch, FieldMarker, FilmStation, FilmThicknessData, LineChartData, PressureMapData,
     Series, SeriesKind, Style,
 };
+use crate::study::journal_index;
+use crate::study::modal::ModalStudy;
+use crate::study::support::{dimensionless, trace_k, LoadColumn};
+use crate::study::{Study, StudyError};
 
 /// Nests already rendered SVG documents (each `width × height` px), `cols` per row, into one
 /// SVG as `<svg x y>` elements. (The plot layer positions text in absolute device pixels, so
@@ -283,7 +283,10 @@ pub(super) fn fig9(study: &Study) -> Result<Vec<Figure>, StudyError> {
     Ok(out)
 }
 
-pub(super) fn j4_extended_figure(study: &Study, col: &LoadColumn) -> Result<Option<Figure>, StudyError> {
+pub(super) fn j4_extended_figure(
+    study: &Study,
+    col: &LoadColumn,
+) -> Result<Option<Figure>, StudyError> {
     let Some(b) = journal_index(&study.journals, "J4") else {
         return Ok(None);
     };

@@ -28,7 +28,11 @@ fn support_rows(md: &mut String, s: &Study) {
         tc.speed_rpm, tc.loads_n.0, tc.loads_n.1
     );
     for (n, at, (pk, pc)) in [
-        ("J4", head.as_str(), (paper::TR_K_J4_PCT, paper::TR_C_J4_PCT)),
+        (
+            "J4",
+            head.as_str(),
+            (paper::TR_K_J4_PCT, paper::TR_C_J4_PCT),
+        ),
         ("J3", "", (paper::TR_K_J3_PCT, paper::TR_C_J3_PCT)),
     ] {
         if let Some(b) = jn(n) {

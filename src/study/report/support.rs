@@ -68,7 +68,6 @@ pub(super) fn fig8(md: &mut String, s: &Study) {
             paper::M_R_RATIO_J4_J3_25N.1,
         );
     }
-
 }
 
 /// Fig. 9: the film and pressure of J4 at the target M_r values.
@@ -137,7 +136,6 @@ pub(super) fn fig9(md: &mut String, s: &Study) {
          uniform film; as M_r grows the inclination term makes the film axially asymmetric, \
          h_min falls and moves to a bearing edge, and the pressure peak grows and localises.\n"
     );
-
 }
 
 /// Figs. 10–11: non-dimensional K and C against M_r, the trace changes and K_xy's sign.
@@ -242,7 +240,6 @@ pub(super) fn figs10_11(md: &mut String, s: &Study) {
             .collect::<Vec<_>>()
             .join(", ")
     );
-
 }
 
 /// Fig. 12: the traces and the support-stiffness ratios at the first critical speed.
@@ -339,5 +336,4 @@ pub(super) fn fig12(md: &mut String, s: &Study) {
             );
         }
     }
-
 }
