@@ -255,7 +255,8 @@ fn db_build_column(c: &mut Criterion) {
 /// 141 speeds 1000–8000 rpm on the session's Craig–Bampton model, including the critical
 /// speeds and the chart conversion; and a load continuation over 31 loads (71 speeds each).
 fn dynamics_kernels(c: &mut Criterion) {
-    use rotorlab::dynamics::{linspace, track_loads, Session, TableSource, TrackOptions};
+    use rotorlab::dynamics::{linspace, track_loads, TableSource, TrackOptions};
+    use rotorlab::view::Session;
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/default-rig.rldb");
     let bytes = std::fs::read(path).expect("www/data/default-rig.rldb");
     let session = Session::default_rig(&bytes).expect("session");

@@ -7,19 +7,16 @@
 //!
 //! It prints five criteria, in the order of priority used to choose a rig:
 //!
-//! 1. **Synchronous critical speeds** in 1000–8000 rpm at F = 0 and F = 25 N: at each speed
-//!    of a coarse scan (`--step`, default 250 rpm) the coupled equilibrium is solved (warm
-//!    started from the previous speed), the journals' 8 coefficients (eq. 16) are assembled
-//!    (eq. 17) and all modes of eq. 15 are computed (`ModalMethod::Full`). A critical speed is
-//!    where a mode's damped frequency crosses the 1X line f = Ω/60: the number of oscillatory
-//!    modes *above* the line drops by one. Modes that appear or vanish (over-damped film
-//!    modes turning oscillatory) do so at f_d = 0, below the line, so they never fake a
-//!    crossing. Each bracket is bisected to `BISECT_RPM`, then the crossing is interpolated
-//!    linearly in the nearest mode's frequency. Per crossing: whirl (FW/BW from the orbit
-//!    sense), damping ratio ζ and the bearing participation P_b = Re φᴴK_oil φ / Re φᴴK φ
-//!    (share of the mode's potential energy in the films, symmetric part; the paper's
-//!    "generalised bearing-stiffness participation", a diagnostic only). The paper: an FW/BW
-//!    pair near 2884/2895 rpm that barely moves with load, then H1, H2 that move more.
+//! 1. **Synchronous critical speeds** in 1000–8000 rpm at F = 0 and F = 25 N, with the
+//!    library's search (`rotorlab::dynamics::campbell` on the full model, coefficients from
+//!    live coupled equilibria warm-started along speed): a Campbell sweep on a coarse scan
+//!    (`--step`, default 250 rpm) of the lowest `N_BRANCHES` modes of eq. 15 with the
+//!    journals' 8 coefficients (eqs. 16–17), branches continued by cMAC (eq. 18), each 1X
+//!    crossing f = Ω/60 refined by Brent's method with fresh solves (docs/theory.md). Per
+//!    crossing: branch label, whirl (FW/BW from the orbit sense), damping ratio ζ and the
+//!    generalised bearing-stiffness participation P_b (share of the mode's generalised
+//!    stiffness in the films, symmetric part; a diagnostic only). The paper: an FW/BW pair
+//!    near 2884/2895 rpm that barely moves with load, then H1, H2 that move more.
 //! 2. **Convergence** on F ∈ {0, 5, …, 30} N × Ω ∈ {1000, 2000, …, 8000} rpm (continuation
 //!    in load from a cold F = 0 per speed, as the database builder does) plus cold solves
 //!    at the four corners; Newton iterations, smallest h_min/C. `--no-grid` skips it.
@@ -33,25 +30,23 @@
 
 use std::time::Instant;
 
-use nalgebra::{DMatrix, Matrix2};
-use rotorlab::equilibrium::{EquilibriumState, HydrodynamicFilms, PointOptions, Rig};
-use rotorlab::rotor::{
-    self, modal_analysis, Complex64, Dof, ModalMethod, Mode, RotorModel, SupportCoefficients, Whirl,
+use rotorlab::dynamics::{
+    campbell, participation, rpm_to_rad_s, BranchOptions, Campbell, CampbellOptions,
+    CoefficientSource, DynamicModel, DynamicsError, LiveSource,
 };
+use rotorlab::equilibrium::{EquilibriumState, HydrodynamicFilms, PointOptions, Rig};
+use rotorlab::rotor::{RotorModel, Whirl};
 
 /// Speed range of the paper's database (rpm).
 const SPEED_MIN: f64 = 1000.0;
 const SPEED_MAX: f64 = 8000.0;
-/// Width (rpm) to which a crossing bracket is bisected before the linear interpolation.
-const BISECT_RPM: f64 = 2.0;
 /// Loads (N) of the Campbell check.
 const CAMPBELL_LOADS: [f64; 2] = [0.0, 25.0];
+/// Branches tracked in the Campbell check (the lowest modes at the first speed).
+const N_BRANCHES: usize = 16;
 /// Crossings of modes damped more than this do not count as critical speeds for criterion 1:
 /// the amplification factor 1/(2ζ) is then below 1.7, there is no resonance to pass.
 const ZETA_CRITICAL_MAX: f64 = 0.3;
-/// A bracket's count change is a crossing only if the mode nearest the line is within this
-/// (Hz) of it at both ends; otherwise a mode appeared or vanished there (reported, skipped).
-const NEAR_LINE_HZ: f64 = 0.5;
 /// Modes up to this damped frequency (Hz, twice the top speed's 1X) enter the stability
 /// summary; the mesh's highest modes carry no damping at all (ζ = 0 without structural
 /// damping) and say nothing about the films.
@@ -62,39 +57,31 @@ struct Checker {
     rig: Rig,
     films: HydrodynamicFilms,
     opts: PointOptions,
+    /// The full eigen-model of the rig.
+    model: DynamicModel,
 }
 
 /// One synchronous crossing.
 #[derive(Debug, Clone)]
 struct Crossing {
+    label: String,
     rpm: f64,
     whirl: Whirl,
     forward_fraction: f64,
     zeta: f64,
     p_bearing: f64,
-    /// +1: a mode crossed the line downwards with rising speed (the usual case).
+    /// +1: the mode crossed the line downwards with rising speed (the usual case).
     sense: i32,
 }
 
 /// The result of one Campbell scan.
-struct Campbell {
+struct Scan {
     crossings: Vec<Crossing>,
-    /// Count changes without a mode at the line (rpm).
-    spurious: Vec<f64>,
-    /// Least damping ratio of the oscillatory modes below `STABILITY_MAX_HZ` over the scan,
-    /// and its speed and frequency.
+    /// Least damping ratio of the tracked modes below `STABILITY_MAX_HZ` over the scan, and
+    /// its speed and frequency.
     zeta_min: (f64, f64, f64),
     /// Lowest scanned speed with a mode of negative damping (rpm).
     unstable_from: Option<f64>,
-}
-
-/// Modal data at one speed.
-struct SpeedPoint {
-    rpm: f64,
-    state: EquilibriumState,
-    modes: Vec<Mode>,
-    k_oil: DMatrix<f64>,
-    k_total: DMatrix<f64>,
 }
 
 impl Checker {
@@ -109,152 +96,74 @@ impl Checker {
             .map_err(|e| e.to_string())
     }
 
-    /// The journals' coefficients of a state as modal-analysis supports (eq. 17).
-    fn supports(&self, s: &EquilibriumState) -> Vec<SupportCoefficients> {
-        s.bearings
-            .iter()
-            .map(|b| SupportCoefficients {
-                node: b.node,
-                k: Matrix2::new(b.k[0][0], b.k[0][1], b.k[1][0], b.k[1][1]),
-                c: Matrix2::new(b.c[0][0], b.c[0][1], b.c[1][0], b.c[1][1]),
-            })
-            .collect()
+    /// The library's Campbell diagram at end load `load` over the scan speeds.
+    fn campbell(&self, load: f64, speeds: &[f64]) -> Result<Campbell, DynamicsError> {
+        let mut src = LiveSource::new(&self.rig, load, self.opts.clone())?;
+        let opts = CampbellOptions {
+            branches: BranchOptions {
+                n_branches: N_BRANCHES,
+                ..BranchOptions::default()
+            },
+            ..CampbellOptions::default()
+        };
+        campbell(&self.model, &mut src, speeds, &opts)
     }
+}
 
-    fn point(
-        &mut self,
-        load: f64,
-        rpm: f64,
-        warm: Option<&EquilibriumState>,
-    ) -> Result<SpeedPoint, String> {
-        let state = self.solve(load, rpm, warm)?;
-        let sup = self.supports(&state);
-        let omega = rpm * std::f64::consts::TAU / 60.0;
-        let modal = modal_analysis(&self.rig.assembly, omega, &sup, ModalMethod::Full)
+/// The scan speeds: `SPEED_MIN` to `SPEED_MAX` in steps of `step` rpm (the last one shorter).
+fn scan_speeds(step: f64) -> Vec<f64> {
+    let n = ((SPEED_MAX - SPEED_MIN) / step).ceil() as usize;
+    (0..=n)
+        .map(|i| (SPEED_MIN + i as f64 * step).min(SPEED_MAX))
+        .collect::<Vec<_>>()
+        .windows(2)
+        .map(|w| w[0])
+        .chain([SPEED_MAX])
+        .collect()
+}
+
+/// Criterion 1 at one load: the critical speeds and the stability summary of the scan.
+fn scan(ck: &Checker, load: f64, step: f64) -> Result<Scan, String> {
+    let c = ck
+        .campbell(load, &scan_speeds(step))
+        .map_err(|e| e.to_string())?;
+    let mut crossings = Vec::new();
+    for cr in c.all_criticals() {
+        let p = participation(&ck.model, &cr.mode.shape, &cr.coefficients.supports)
             .map_err(|e| e.to_string())?;
-        let n = self.rig.assembly.n_dof();
-        let mut k_oil = DMatrix::zeros(n, n);
-        for s in &sup {
-            let d = [rotor::dof(s.node, Dof::X), rotor::dof(s.node, Dof::Y)];
-            for i in 0..2 {
-                for j in 0..2 {
-                    // Symmetric part: the potential-energy share of a non-symmetric film.
-                    k_oil[(d[i], d[j])] += 0.5 * (s.k[(i, j)] + s.k[(j, i)]);
-                }
-            }
-        }
-        let k_total = &self.rig.assembly.k_s + &self.rig.assembly.k_b + &k_oil;
-        Ok(SpeedPoint {
-            rpm,
-            state,
-            modes: modal.modes,
-            k_oil,
-            k_total,
-        })
-    }
-}
-
-/// Oscillatory, non-rigid modes.
-fn oscillatory(p: &SpeedPoint) -> impl Iterator<Item = &Mode> {
-    p.modes
-        .iter()
-        .filter(|m| !m.rigid_body && m.frequency_hz > 0.0)
-}
-
-/// Number of oscillatory modes whose damped frequency lies above the 1X line.
-fn above(p: &SpeedPoint) -> i32 {
-    let f1x = p.rpm / 60.0;
-    oscillatory(p).filter(|m| m.frequency_hz > f1x).count() as i32
-}
-
-/// The oscillatory mode nearest the 1X line.
-fn nearest(p: &SpeedPoint) -> Option<&Mode> {
-    let f1x = p.rpm / 60.0;
-    oscillatory(p).min_by(|a, b| {
-        (a.frequency_hz - f1x)
-            .abs()
-            .total_cmp(&(b.frequency_hz - f1x).abs())
-    })
-}
-
-fn quad(phi: &nalgebra::DVector<Complex64>, k: &DMatrix<f64>) -> f64 {
-    let kc = k.map(|v| Complex64::new(v, 0.0));
-    (phi.adjoint() * kc * phi)[(0, 0)].re
-}
-
-/// Bisects the bracket (a, b) in which the count of modes above the line changes.
-fn bisect(
-    ck: &mut Checker,
-    load: f64,
-    a: &SpeedPoint,
-    b: &SpeedPoint,
-    out: &mut Campbell,
-) -> Result<(), String> {
-    let (na, nb) = (above(a), above(b));
-    if na == nb {
-        return Ok(());
-    }
-    if b.rpm - a.rpm > BISECT_RPM {
-        let mid = 0.5 * (a.rpm + b.rpm);
-        let m = ck.point(load, mid, Some(&a.state))?;
-        bisect(ck, load, a, &m, out)?;
-        bisect(ck, load, &m, b, out)?;
-        return Ok(());
-    }
-    // Interpolate g = f − Ω/60 of the mode nearest the line at both ends.
-    let (ma, mb) = match (nearest(a), nearest(b)) {
-        (Some(x), Some(y)) => (x, y),
-        _ => return Err("no oscillatory mode near the 1X line".into()),
-    };
-    let ga = ma.frequency_hz - a.rpm / 60.0;
-    let gb = mb.frequency_hz - b.rpm / 60.0;
-    if ga.abs() > NEAR_LINE_HZ || gb.abs() > NEAR_LINE_HZ {
-        out.spurious.push(0.5 * (a.rpm + b.rpm));
-        return Ok(());
-    }
-    let t = if (ga - gb).abs() > 0.0 {
-        (ga / (ga - gb)).clamp(0.0, 1.0)
-    } else {
-        0.5
-    };
-    let p_b = quad(&ma.shape, &a.k_oil) / quad(&ma.shape, &a.k_total);
-    for _ in 0..(na - nb).abs() {
-        out.crossings.push(Crossing {
-            rpm: a.rpm + t * (b.rpm - a.rpm),
-            whirl: ma.whirl,
-            forward_fraction: ma.forward_fraction,
-            zeta: ma.damping_ratio,
-            p_bearing: p_b,
-            sense: (na - nb).signum(),
+        // The branch's grid point left of the crossing: above the line for a downward one.
+        let downward = c.branches[cr.branch]
+            .points
+            .iter()
+            .take_while(|q| q.speed_rpm <= cr.speed_rpm)
+            .last()
+            .is_some_and(|q| q.mode.frequency_hz > q.speed_rpm / 60.0);
+        crossings.push(Crossing {
+            label: cr.label.clone(),
+            rpm: cr.speed_rpm,
+            whirl: cr.mode.whirl,
+            forward_fraction: cr.mode.forward_fraction,
+            zeta: cr.mode.damping_ratio,
+            p_bearing: p.stiffness,
+            sense: if downward { 1 } else { -1 },
         });
     }
-    Ok(())
-}
-
-fn campbell(ck: &mut Checker, load: f64, step: f64) -> Result<Campbell, String> {
-    let mut out = Campbell {
-        crossings: Vec::new(),
-        spurious: Vec::new(),
+    let mut out = Scan {
+        crossings,
         zeta_min: (f64::INFINITY, 0.0, 0.0),
         unstable_from: None,
     };
-    let mut prev: Option<SpeedPoint> = None;
-    let n = ((SPEED_MAX - SPEED_MIN) / step).ceil() as usize;
-    for i in 0..=n {
-        let rpm = (SPEED_MIN + i as f64 * step).min(SPEED_MAX);
-        let p = ck.point(load, rpm, prev.as_ref().map(|p| &p.state))?;
-        for m in oscillatory(&p).filter(|m| m.frequency_hz <= STABILITY_MAX_HZ) {
-            if m.damping_ratio < 0.0 && out.unstable_from.is_none() {
-                out.unstable_from = Some(rpm);
-            }
-            if m.damping_ratio < out.zeta_min.0 {
-                out.zeta_min = (m.damping_ratio, rpm, m.frequency_hz);
-            }
+    for q in c.branches.iter().flat_map(|b| &b.points) {
+        let (z, f) = (q.mode.damping_ratio, q.mode.frequency_hz);
+        if f > STABILITY_MAX_HZ {
+            continue;
         }
-        if let Some(a) = &prev {
-            bisect(ck, load, a, &p, &mut out)?;
+        if z < 0.0 && out.unstable_from.is_none_or(|r| q.speed_rpm < r) {
+            out.unstable_from = Some(q.speed_rpm);
         }
-        prev = Some(p);
+        if z < out.zeta_min.0 {
+            out.zeta_min = (z, q.speed_rpm, f);
+        }
     }
     Ok(out)
 }
@@ -306,44 +215,66 @@ fn load_sweep(ck: &mut Checker, rpm: f64) -> Vec<(f64, Result<EquilibriumState, 
     out
 }
 
-fn main() {
+/// Command-line options.
+struct Options {
+    file: Option<String>,
+    step: f64,
+    grid: bool,
+    campbell: bool,
+}
+
+/// Parses the command line; `None` after printing the usage.
+fn parse_args() -> Option<Options> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut file: Option<String> = None;
-    let mut step = 250.0;
-    let mut grid = true;
-    let mut campbell_on = true;
+    let mut o = Options {
+        file: None,
+        step: 250.0,
+        grid: true,
+        campbell: true,
+    };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--step" => {
-                step = it
+                o.step = it
                     .next()
                     .and_then(|s| s.parse().ok())
                     .filter(|s: &f64| *s > 0.0)
                     .unwrap_or_else(|| fail("--step needs a positive number (rpm)"))
             }
-            "--no-grid" => grid = false,
-            "--no-campbell" => campbell_on = false,
+            "--no-grid" => o.grid = false,
+            "--no-campbell" => o.campbell = false,
             "-h" | "--help" => {
                 println!("usage: rig_check [FILE.toml|-] [--step RPM] [--no-grid] [--no-campbell]");
-                return;
+                return None;
             }
-            _ if file.is_none() => file = Some(a.clone()),
+            _ if o.file.is_none() => o.file = Some(a.clone()),
             _ => fail(&format!("unexpected argument {a}")),
         }
     }
-    let model = match file.as_deref() {
+    Some(o)
+}
+
+fn read_model(file: Option<&str>) -> RotorModel {
+    match file {
         None | Some("-") => RotorModel::default_rig(),
         Some(p) => {
             let text = std::fs::read_to_string(p).unwrap_or_else(|e| fail(&format!("{p}: {e}")));
             RotorModel::from_toml_str(&text).unwrap_or_else(|e| fail(&format!("{p}: {e}")))
         }
+    }
+}
+
+fn main() {
+    let Some(o) = parse_args() else {
+        return;
     };
+    let model = read_model(o.file.as_deref());
     let t0 = Instant::now();
     println!(
         "rig: {} ({})",
         model.name,
-        file.as_deref().unwrap_or("default")
+        o.file.as_deref().unwrap_or("default")
     );
     println!(
         "  shaft {:.3} m, total mass {:.2} kg, {} nodes",
@@ -353,68 +284,93 @@ fn main() {
     );
     let rig = Rig::new(model, None).unwrap_or_else(|e| fail(&e.to_string()));
     let films = rig.films(3000.0).unwrap_or_else(|e| fail(&e.to_string()));
+    let model = DynamicModel::full(&rig.assembly);
     let mut ck = Checker {
         rig,
         films,
         opts: PointOptions::default(),
+        model,
     };
-    let names: Vec<String> = ck
-        .rig
-        .assembly
-        .journals
-        .iter()
-        .map(|j| j.name.clone())
-        .collect();
-    let nj = names.len();
+    if o.campbell {
+        check_critical_speeds(&ck, o.step);
+    } else {
+        println!("\n[1] synchronous critical speeds: skipped (--no-campbell)");
+    }
+    check_convergence(&mut ck, o.grid);
+    check_load_trends(&mut ck);
+    println!("\ntotal {:.1} s", t0.elapsed().as_secs_f64());
+}
 
-    // 1. Synchronous critical speeds.
+fn print_scan(f: f64, c: &Scan) {
+    print!("    F = {f:4.1} N:");
+    if c.crossings.is_empty() {
+        print!(" none");
+    }
+    println!();
+    for x in &c.crossings {
+        println!(
+            "      {:7.1} rpm  {:<3} {:5} (fwd {:.2})  zeta {:.3}  P_b {:.2e}{}{}",
+            x.rpm,
+            x.label,
+            whirl_name(x.whirl),
+            x.forward_fraction,
+            x.zeta,
+            x.p_bearing,
+            if x.sense < 0 {
+                "  (crossing upwards)"
+            } else {
+                ""
+            },
+            if x.zeta >= ZETA_CRITICAL_MAX {
+                "  (heavily damped: not counted)"
+            } else {
+                ""
+            }
+        );
+    }
+    println!(
+        "      least damped tracked mode over the scan: zeta {:.4} at {:.0} rpm ({:.1} Hz){}",
+        c.zeta_min.0,
+        c.zeta_min.1,
+        c.zeta_min.2,
+        if c.zeta_min.0 < 0.0 { "  UNSTABLE" } else { "" }
+    );
+    if let Some(r) = c.unstable_from {
+        println!("      first scanned speed with a negatively damped mode: {r:.0} rpm");
+    }
+}
+
+/// The modes below 250 Hz at 3000 rpm, F = 0, with their bearing participation.
+fn print_modes_at_3000(ck: &Checker) -> Result<(), DynamicsError> {
+    let mut src = LiveSource::new(&ck.rig, 0.0, ck.opts.clone())?;
+    let coef = src.at(3000.0)?;
+    let modes = ck
+        .model
+        .modes(rpm_to_rad_s(3000.0), &coef.supports, usize::MAX)?;
+    print!("    modes below 250 Hz at 3000 rpm, F = 0 (Hz, zeta, whirl, P_b):");
+    for m in modes.iter().filter(|m| m.frequency_hz < 250.0) {
+        let p = participation(&ck.model, &m.shape, &coef.supports)?;
+        print!(
+            " {:.1} ({:.2} {} {:.1e})",
+            m.frequency_hz,
+            m.damping_ratio,
+            whirl_name(m.whirl),
+            p.stiffness
+        );
+    }
+    println!();
+    Ok(())
+}
+
+/// Criterion 1: synchronous critical speeds at the Campbell loads.
+fn check_critical_speeds(ck: &Checker, step: f64) {
     println!("\n[1] synchronous critical speeds in {SPEED_MIN}-{SPEED_MAX} rpm (real film K, C; scan step {step} rpm)");
     println!("    paper: FW/BW 2884/2895 rpm (load-insensitive), then H1, H2 (more load-sensitive); target: first pair 2500-3500 rpm and one more branch");
     let mut all: Vec<Vec<Crossing>> = Vec::new();
-    for &f in CAMPBELL_LOADS.iter().filter(|_| campbell_on) {
-        match campbell(&mut ck, f, step) {
+    for &f in &CAMPBELL_LOADS {
+        match scan(ck, f, step) {
             Ok(c) => {
-                print!("    F = {f:4.1} N:");
-                if c.crossings.is_empty() {
-                    print!(" none");
-                }
-                println!();
-                for x in &c.crossings {
-                    println!(
-                        "      {:7.1} rpm  {:5} (fwd {:.2})  zeta {:.3}  P_b {:.2e}{}{}",
-                        x.rpm,
-                        whirl_name(x.whirl),
-                        x.forward_fraction,
-                        x.zeta,
-                        x.p_bearing,
-                        if x.sense < 0 {
-                            "  (crossing upwards)"
-                        } else {
-                            ""
-                        },
-                        if x.zeta >= ZETA_CRITICAL_MAX {
-                            "  (heavily damped: not counted)"
-                        } else {
-                            ""
-                        }
-                    );
-                }
-                if !c.spurious.is_empty() {
-                    println!(
-                        "      (count changes without a mode at the line, skipped: {:?} rpm)",
-                        c.spurious.iter().map(|r| r.round()).collect::<Vec<_>>()
-                    );
-                }
-                println!(
-                    "      least damped mode over the scan: zeta {:.4} at {:.0} rpm ({:.1} Hz){}",
-                    c.zeta_min.0,
-                    c.zeta_min.1,
-                    c.zeta_min.2,
-                    if c.zeta_min.0 < 0.0 { "  UNSTABLE" } else { "" }
-                );
-                if let Some(r) = c.unstable_from {
-                    println!("      first scanned speed with a negatively damped mode: {r:.0} rpm");
-                }
+                print_scan(f, &c);
                 all.push(
                     c.crossings
                         .into_iter()
@@ -428,22 +384,8 @@ fn main() {
             }
         }
     }
-    match ck.point(0.0, 3000.0, None) {
-        Ok(p) => {
-            print!("    modes below 250 Hz at 3000 rpm, F = 0 (Hz, zeta, whirl, P_b):");
-            for m in oscillatory(&p).filter(|m| m.frequency_hz < 250.0) {
-                let p_b = quad(&m.shape, &p.k_oil) / quad(&m.shape, &p.k_total);
-                print!(
-                    " {:.1} ({:.2} {} {:.1e})",
-                    m.frequency_hz,
-                    m.damping_ratio,
-                    whirl_name(m.whirl),
-                    p_b
-                );
-            }
-            println!();
-        }
-        Err(e) => println!("    modes at 3000 rpm, F = 0: failed: {e}"),
+    if let Err(e) = print_modes_at_3000(ck) {
+        println!("    modes at 3000 rpm, F = 0: failed: {e}");
     }
     if all.len() == 2 && !all[0].is_empty() && all[0].len() == all[1].len() {
         print!("    shift 0 -> 25 N per counted crossing:");
@@ -452,16 +394,12 @@ fn main() {
         }
         println!();
     }
-    if !campbell_on {
-        println!("    => skipped (--no-campbell)");
-    }
-    let c1 = campbell_on && all.iter().all(|c| c.len() >= 3);
+    let c1 = all.iter().all(|c| c.len() >= 3);
     let first_ok = all.iter().all(|c| {
         c.first()
             .is_some_and(|x| (2500.0..=3500.0).contains(&x.rpm))
     });
-    if campbell_on {
-        println!(
+    println!(
         "    => {} (>= 3 counted crossings, zeta < {ZETA_CRITICAL_MAX}, at both loads: a pair and one more branch){}",
         verdict(c1),
         if first_ok {
@@ -470,10 +408,12 @@ fn main() {
             "; first crossing outside 2500-3500 rpm"
         }
     );
-    }
+}
 
-    // 2. Convergence grid.
+/// Criterion 2: cold solves at the corners and the continuation grid.
+fn check_convergence(ck: &mut Checker, grid: bool) {
     println!("\n[2] convergence, F 0-30 N x 1000-8000 rpm");
+    let nj = ck.rig.assembly.journals.len();
     let mut c2 = true;
     for &(f, rpm) in &[(0.0, 1000.0), (30.0, 1000.0), (0.0, 8000.0), (30.0, 8000.0)] {
         match ck.solve(f, rpm, None) {
@@ -509,7 +449,7 @@ fn main() {
             print!("      {rpm:6.0}    ");
             let mut hmin = f64::INFINITY;
             let mut emax = 0.0f64;
-            for (_, r) in load_sweep(&mut ck, rpm) {
+            for (_, r) in load_sweep(ck, rpm) {
                 match r {
                     Ok(s) => {
                         print!("{:>4}", s.iterations);
@@ -529,8 +469,19 @@ fn main() {
     }
     println!("    => {}", verdict(c2));
 
-    // 3.–5. Load sweep at 3000 rpm.
-    let sweep = load_sweep(&mut ck, 3000.0);
+}
+
+/// Criteria 3–5 on the load sweep at 3000 rpm (and 2884 rpm for criterion 5).
+fn check_load_trends(ck: &mut Checker) {
+    let names: Vec<String> = ck
+        .rig
+        .assembly
+        .journals
+        .iter()
+        .map(|j| j.name.clone())
+        .collect();
+    let nj = names.len();
+    let sweep = load_sweep(ck, 3000.0);
     let ok: Vec<(f64, &EquilibriumState)> = sweep
         .iter()
         .filter_map(|(f, r)| r.as_ref().ok().map(|s| (*f, s)))
@@ -617,6 +568,18 @@ fn main() {
         _ => println!("    => FAIL (missing states)"),
     }
 
+    check_trace_growth(ck, &names, at(0.0), at(25.0), at(30.0));
+}
+
+/// Criterion 5: T_r(K) growth over the load.
+fn check_trace_growth(
+    ck: &mut Checker,
+    names: &[String],
+    s0: Option<&EquilibriumState>,
+    s25: Option<&EquilibriumState>,
+    s30: Option<&EquilibriumState>,
+) {
+    let nj = names.len();
     println!(
         "\n[5] T_r(K) growth (paper at 2884 rpm over 0-25 N: J4 x47, J3 -64 %, J1 -16 %, J2 +16 %)"
     );
@@ -633,13 +596,13 @@ fn main() {
         }
         println!();
     };
-    if let (Some(s0), Some(s25)) = (at(0.0), at(25.0)) {
+    if let (Some(s0), Some(s25)) = (s0, s25) {
         report5("3000 rpm, 0->25 N", s0, s25);
     }
-    if let (Some(s0), Some(s30)) = (at(0.0), at(30.0)) {
+    if let (Some(s0), Some(s30)) = (s0, s30) {
         report5("3000 rpm, 0->30 N", s0, s30);
     }
-    let paper_speed = load_sweep(&mut ck, 2884.0);
+    let paper_speed = load_sweep(ck, 2884.0);
     if let (Ok(s0), Ok(s25)) = (&paper_speed[0].1, &paper_speed[5].1) {
         report5("2884 rpm, 0->25 N", s0, s25);
         if nj == 4 {
@@ -651,7 +614,6 @@ fn main() {
             );
         }
     }
-    println!("\ntotal {:.1} s", t0.elapsed().as_secs_f64());
 }
 
 fn fail(msg: &str) -> ! {

@@ -1,8 +1,9 @@
 //! rotorlab — a flexible multi-support journal-bearing rotor, from the Reynolds equation
 //! to Campbell diagrams, built to run in the browser.
 //!
-//! The physics core (everything except [`web`]) is pure Rust with no wasm or JavaScript
-//! dependency and is tested natively. Module map, one module per physical idea:
+//! The physics core (everything except [`view`], [`plot`], [`study`] and [`web`]) is pure
+//! Rust with no wasm or JavaScript dependency, knows nothing of charts or the browser and is
+//! tested natively. Module map, one module per physical idea:
 //!
 //! * [`film`] — oil-film geometry, the finite-length Reynolds solve, forces, moments and the
 //!   eight dynamic coefficients of one journal bearing (paper §2.3, eqs. 7–11, 16).
@@ -15,6 +16,9 @@
 //! * [`dynamics`] — Campbell diagrams, synchronous critical speeds, cMAC branch tracking over
 //!   speed and end load, support participation and unbalance response on the database or on
 //!   live equilibria (paper §2.5, §3.2, eqs. 15–18).
+//! * [`view`] — the presentation layer: the chart data the page and the study both use
+//!   (Campbell, mode shapes, participation, database summary) and the page's dynamics
+//!   session.
 //! * [`plot`] — the charts of the page and the study report, generic over plotters'
 //!   drawing backends (SVG natively, an HTML canvas in the page).
 //! * [`study`] — the paper's §3 study on a rig: data for Figs. 8–15 and the Markdown
@@ -31,6 +35,7 @@ pub mod film;
 pub mod plot;
 pub mod rotor;
 pub mod study;
+pub mod view;
 pub mod web;
 /// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
 #[cfg(target_arch = "wasm32")]

@@ -1,10 +1,10 @@
 //! The `#[wasm_bindgen]` facade of the rotordynamics (contract: docs in the module
-//! [`crate::dynamics::session`]): a `DynamicsSession` on the default rig and a decoded
+//! [`crate::view::session`]): a `DynamicsSession` on the default rig and a decoded
 //! database; each `campbell` call is one speed sweep on the session's Craig–Bampton model.
 
 use wasm_bindgen::prelude::*;
 
-use crate::dynamics::{CampbellView, Session};
+use crate::view::{CampbellView, Session};
 
 /// A rotordynamics session of the page: the default rig, its reduced model (built once) and
 /// the database.

@@ -9,7 +9,8 @@ mod common;
 use nalgebra::Matrix2;
 use rotorlab::database::{BearingRecord, Database, DatabaseMeta, StateRecord};
 use rotorlab::dynamics::{
-    campbell, participation, rpm_to_rad_s, track_loads, unbalance_response, CampbellOptions,
+    campbell, participation, rpm_to_rad_s, track_loads, unbalance_response, BranchOptions,
+    CampbellOptions,
     CoefficientSource, DynamicModel, DynamicsError, FixedSource, JournalCoefficients, TableSource,
     TrackOptions, Unbalance,
 };
@@ -207,8 +208,11 @@ fn a_crossing_pair_is_tracked_without_swapping() {
         DynamicModel::craig_bampton(&asm, 6, &[]).unwrap(),
     ] {
         let opts = CampbellOptions {
-            n_branches: 4,
-            extra_candidates: 2,
+            branches: BranchOptions {
+                n_branches: 4,
+                extra_candidates: 2,
+                ..BranchOptions::default()
+            },
             ..CampbellOptions::default()
         };
         let c = campbell(&model, &mut no_journals(), &speeds, &opts).unwrap();
@@ -222,13 +226,13 @@ fn a_crossing_pair_is_tracked_without_swapping() {
             let br = c
                 .branches
                 .iter()
-                .find(|b| (b.points[0].frequency_hz - f).abs() < 1e-6 * f)
+                .find(|b| (b.points[0].mode.frequency_hz - f).abs() < 1e-6 * f)
                 .expect("cylindrical branch");
             for p in &br.points {
                 assert!(
-                    (p.frequency_hz - f).abs() < 1e-4 * f,
+                    (p.mode.frequency_hz - f).abs() < 1e-4 * f,
                     "cylindrical branch left {f} Hz: {} Hz at {} rpm",
-                    p.frequency_hz,
+                    p.mode.frequency_hz,
                     p.speed_rpm
                 );
             }
@@ -237,11 +241,11 @@ fn a_crossing_pair_is_tracked_without_swapping() {
         let fw = c
             .branches
             .iter()
-            .find(|b| b.points.last().unwrap().frequency_hz > fy)
+            .find(|b| b.points.last().unwrap().mode.frequency_hz > fy)
             .expect("a branch ends above fy");
-        assert!(fw.points[0].frequency_hz < fx);
+        assert!(fw.points[0].mode.frequency_hz < fx);
         for w in fw.points.windows(2) {
-            assert!(w[1].frequency_hz > w[0].frequency_hz);
+            assert!(w[1].mode.frequency_hz > w[0].mode.frequency_hz);
         }
         assert!(fw.min_adjacent_cmac > 0.99, "{}", fw.min_adjacent_cmac);
         // The FW branch stays (nearly) orthogonal to the cylindrical ones at every speed: a
@@ -249,11 +253,11 @@ fn a_crossing_pair_is_tracked_without_swapping() {
         // 1e-4–1e-3 level (the shaft's small even-mode gyroscopic coupling over a vanishing
         // frequency gap), hence 1e-2.
         for br in c.branches.iter().filter(|b| b.rank != fw.rank) {
-            let cyl = (br.points[0].frequency_hz - fx).abs() < 1e-4 * fx
-                || (br.points[0].frequency_hz - fy).abs() < 1e-4 * fy;
+            let cyl = (br.points[0].mode.frequency_hz - fx).abs() < 1e-4 * fx
+                || (br.points[0].mode.frequency_hz - fy).abs() < 1e-4 * fy;
             if cyl {
                 for (p, q) in fw.points.iter().zip(&br.points) {
-                    let cm = rotorlab::dynamics::cmac_mass(model.mass(), &p.shape, &q.shape);
+                    let cm = rotorlab::dynamics::cmac_mass(model.mass(), &p.mode.shape, &q.mode.shape);
                     assert!(cm < 1e-2, "cMAC {cm} at {} rpm", p.speed_rpm);
                 }
             }
@@ -274,7 +278,7 @@ fn sweep(a: f64, b: f64, n: usize) -> Vec<f64> {
 
 /// The page's Craig–Bampton model of `asm`.
 fn session_model(asm: &Assembly) -> DynamicModel {
-    DynamicModel::craig_bampton(asm, rotorlab::dynamics::session::SESSION_CB_MODES, &[]).unwrap()
+    DynamicModel::craig_bampton(asm, rotorlab::view::SESSION_CB_MODES, &[]).unwrap()
 }
 
 /// The default rig on isotropic 3e5 N/m, 300 N s/m springs: its assembly, model, the
@@ -313,8 +317,8 @@ fn check_criticals(
         let best = modes
             .iter()
             .max_by(|a, b| {
-                rotorlab::dynamics::cmac_mass(model.mass(), &cr.shape, &a.shape).total_cmp(
-                    &rotorlab::dynamics::cmac_mass(model.mass(), &cr.shape, &b.shape),
+                rotorlab::dynamics::cmac_mass(model.mass(), &cr.mode.shape, &a.shape).total_cmp(
+                    &rotorlab::dynamics::cmac_mass(model.mass(), &cr.mode.shape, &b.shape),
                 )
             })
             .unwrap();
@@ -340,8 +344,8 @@ fn critical_speeds_lie_on_the_1x_line() {
     // The labels: FW and BW exist, the rest H1, H2, … in speed order.
     let fw = c.branch("FW").expect("FW");
     let bw = c.branch("BW").expect("BW");
-    assert!(fw.criticals[0].forward_fraction >= 0.5);
-    assert!(bw.criticals[0].forward_fraction < 0.5);
+    assert!(fw.criticals[0].mode.forward_fraction >= 0.5);
+    assert!(bw.criticals[0].mode.forward_fraction < 0.5);
     let h: Vec<f64> = (1..)
         .map_while(|i| c.branch(&format!("H{i}")))
         .map(|b| b.criticals[0].speed_rpm)
@@ -392,7 +396,7 @@ fn neighbouring_fw_and_bw_branches_stay_distinct() {
     assert!(gap < 0.01, "FW/BW gap {gap}");
     assert!(fw.min_adjacent_cmac > 0.99 && bw.min_adjacent_cmac > 0.99);
     for (p, q) in fw.points.iter().zip(&bw.points) {
-        let cm = rotorlab::dynamics::cmac_mass(model.mass(), &p.shape, &q.shape);
+        let cm = rotorlab::dynamics::cmac_mass(model.mass(), &p.mode.shape, &q.mode.shape);
         assert!(cm < 0.1, "FW/BW cMAC {cm} at {} rpm", p.speed_rpm);
     }
 }
@@ -461,16 +465,16 @@ fn reduced_model_tracks_the_full_one_within_0_01_percent() {
         for (ba, bb) in a.branches.iter().zip(&b.branches) {
             assert_eq!(ba.points.len(), bb.points.len());
             for (p, q) in ba.points.iter().zip(&bb.points) {
-                let rel = (p.frequency_hz - q.frequency_hz).abs() / p.frequency_hz;
+                let rel = (p.mode.frequency_hz - q.mode.frequency_hz).abs() / p.mode.frequency_hz;
                 assert!(
                     rel < 1e-4,
                     "F = {load}: {} Hz vs {} Hz",
-                    p.frequency_hz,
-                    q.frequency_hz
+                    p.mode.frequency_hz,
+                    q.mode.frequency_hz
                 );
                 assert!(
-                    (p.damping_ratio - q.damping_ratio).abs()
-                        < 1e-3 * p.damping_ratio.abs().max(1e-2)
+                    (p.mode.damping_ratio - q.mode.damping_ratio).abs()
+                        < 1e-3 * p.mode.damping_ratio.abs().max(1e-2)
                 );
             }
         }
@@ -612,7 +616,7 @@ fn load_tracking_follows_each_branch_by_cmac() {
         );
         // Each tracked state is the one at its load: f = Ω/60 there.
         for p in b.points.iter().flatten() {
-            assert!((p.frequency_hz - p.speed_rpm / 60.0).abs() < 1e-6 * p.frequency_hz);
+            assert!((p.mode.frequency_hz - p.speed_rpm / 60.0).abs() < 1e-6 * p.mode.frequency_hz);
         }
     }
     assert!(t.max_inter_branch_cmac < 0.95);

@@ -268,7 +268,7 @@ fn synchronous_branches_keep_their_identity_and_respond_branch_dependently() {
         .chain(m.high.all_criticals())
     {
         assert!(
-            (cr.frequency_hz - cr.speed_rpm / 60.0).abs() < 1e-6 * cr.frequency_hz,
+            (cr.mode.frequency_hz - cr.speed_rpm / 60.0).abs() < 1e-6 * cr.mode.frequency_hz,
             "{} at {} rpm",
             cr.label,
             cr.speed_rpm

@@ -6,8 +6,8 @@
 mod common;
 
 use rotorlab::database::Database;
-use rotorlab::dynamics::plots::CriticalSummary;
-use rotorlab::dynamics::{CampbellView, Session};
+use rotorlab::view::CriticalSummary;
+use rotorlab::view::{CampbellView, Session};
 use rotorlab::plot::{CampbellData, ModeShapeData, ParticipationData};
 use rotorlab::rotor::RotorModel;
 use rotorlab::web_dynamics::DynamicsSession;

@@ -373,12 +373,13 @@ async function loadDatabase() {
     for (const c of chunks) { bytes.set(c, at); at += c.length; }
     bar.value = 1;
     const s = charts.loadDatabase(bytes);
-    status.textContent = `${s.loads[2]} loads × ${s.speeds[2]} speeds, ` +
-      `${(100 * s.converged_fraction).toFixed(0)} % converged`;
-    if (s.lambda_rms) {
-      $('lambda-rms').textContent = `λ_RMS = ${s.lambda_rms.toFixed(2)}`;
+    status.textContent = `${s.grid[0]} loads × ${s.grid[1]} speeds, ` +
+      `${(100 * s.converged / s.states).toFixed(0)} % converged`;
+    const lambdaRms = s.lambda && s.lambda.lambda;
+    if (lambdaRms) {
+      $('lambda-rms').textContent = `λ_RMS = ${lambdaRms.toFixed(2)}`;
       $('lambda-rms').hidden = false;
-      $('lambda-rms').dataset.value = s.lambda_rms.toFixed(1);
+      $('lambda-rms').dataset.value = lambdaRms.toFixed(1);
     }
     draw(DB_CHARTS);
     startDynamics(bytes);

@@ -85,13 +85,13 @@ fn run_inner(args: &CampbellArgs) -> Result<(), String> {
         criticals.push(CriticalOut {
             label: cr.label.clone(),
             speed_rpm: cr.speed_rpm,
-            frequency_hz: cr.frequency_hz,
-            whirl: cr.whirl,
-            forward_fraction: cr.forward_fraction,
-            damping_ratio: cr.damping_ratio,
-            log_dec: cr.log_dec,
+            frequency_hz: cr.mode.frequency_hz,
+            whirl: cr.mode.whirl,
+            forward_fraction: cr.mode.forward_fraction,
+            damping_ratio: cr.mode.damping_ratio,
+            log_dec: cr.mode.log_dec,
             residual_rel: cr.residual_rel,
-            participation: participation(&setup.model, &cr.shape, &cr.coefficients.supports)
+            participation: participation(&setup.model, &cr.mode.shape, &cr.coefficients.supports)
                 .map_err(|e| e.to_string())?,
         });
     }
@@ -110,10 +110,10 @@ fn run_inner(args: &CampbellArgs) -> Result<(), String> {
                 min_adjacent_cmac: b.min_adjacent_cmac,
                 max_cmac_other: b.max_cmac_other,
                 speed_rpm: b.points.iter().map(|p| p.speed_rpm).collect(),
-                frequency_hz: b.points.iter().map(|p| p.frequency_hz).collect(),
-                damping_ratio: b.points.iter().map(|p| p.damping_ratio).collect(),
-                log_dec: b.points.iter().map(|p| p.log_dec).collect(),
-                whirl_per_point: b.points.iter().map(|p| p.whirl).collect(),
+                frequency_hz: b.points.iter().map(|p| p.mode.frequency_hz).collect(),
+                damping_ratio: b.points.iter().map(|p| p.mode.damping_ratio).collect(),
+                log_dec: b.points.iter().map(|p| p.mode.log_dec).collect(),
+                whirl_per_point: b.points.iter().map(|p| p.mode.whirl).collect(),
                 critical_speeds_rpm: b.criticals.iter().map(|c| c.speed_rpm).collect(),
             })
             .collect(),

@@ -7,11 +7,12 @@ use clap::Args;
 
 use rotorlab::database::LookupTable;
 use rotorlab::dynamics::{
-    linspace, session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel,
-    LiveSource, TableSource,
+    linspace, BranchOptions, CampbellOptions, CoefficientSource, DynamicModel, LiveSource,
+    TableSource,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
 use rotorlab::rotor::RotorModel;
+use rotorlab::view::SESSION_CB_MODES;
 
 /// Model, source and solver options.
 #[derive(Args, Debug, Clone)]
@@ -111,7 +112,10 @@ impl Setup {
             model,
             table,
             options: CampbellOptions {
-                n_branches: a.branches.max(1),
+                branches: BranchOptions {
+                    n_branches: a.branches.max(1),
+                    ..BranchOptions::default()
+                },
                 ..CampbellOptions::default()
             },
             method,

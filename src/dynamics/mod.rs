@@ -8,110 +8,49 @@
 //! ([`sources::TableSource`]), live coupled equilibria warm-started along speed
 //! ([`sources::LiveSource`]) or fixed coefficients ([`sources::FixedSource`]).
 //!
-//! One module per idea:
+//! One module per idea (each imports only those above it in this list):
+//! * [`error`] — the errors of the dynamic analyses;
 //! * [`sources`] — where K_oil, C_oil come from at a given speed;
 //! * [`model`] — the eigen-model: the full assembly or a Craig–Bampton reduction with the
 //!   journal DOFs retained, computed once and reused at every speed, and the per-speed modes;
-//! * [`campbell`] — the speed sweep with cMAC branch tracking (eq. 18) and branch labels;
-//! * [`critical`] — synchronous critical speeds by root finding on f(Ω) − Ω/60;
-//! * [`tracking`] — continuation of the synchronous branches over the end load;
+//! * [`mode`] — the one mode summary the results report (f, ζ, δ, whirl, shape);
+//! * [`sweep`] — speed lists and one step of a sweep (coefficients, then modes);
 //! * [`participation`] — generalised bearing-stiffness and bearing-location displacement
 //!   participation (docs/theory.md);
-//! * [`unbalance`] — steady-state unbalance response;
-//! * [`session`] — the interactive session behind the page's `DynamicsSession`;
-//! * [`plots`] — conversion to the chart data types of [`crate::plot`].
+//! * [`critical`] — synchronous critical speeds by root finding on f(Ω) − Ω/60 along a branch;
+//! * [`branches`] — branch tracking over speed by cMAC (eq. 18) assignment;
+//! * [`labels`] — the branch labels FW, BW, H1, …, M1, …;
+//! * [`campbell`] — the Campbell diagram, composing sweep, tracking, critical speeds and
+//!   labels;
+//! * [`tracking`] — continuation of the synchronous branches over the end load;
+//! * [`unbalance`] — steady-state unbalance response.
+//!
+//! Nothing here knows of charts or the browser: the chart data and the page's session are
+//! built from these results in [`crate::view`].
 //!
 //! Units: speeds in rpm at the API (rad/s inside), frequencies in Hz, SI otherwise.
 
+pub mod branches;
 pub mod campbell;
 pub mod critical;
+pub mod error;
+pub mod labels;
+pub mod mode;
 pub mod model;
 pub mod participation;
-pub mod plots;
-pub mod session;
 pub mod sources;
+pub mod sweep;
 pub mod tracking;
 pub mod unbalance;
 
-pub use campbell::{campbell, Branch, BranchPoint, Campbell, CampbellOptions};
-pub use critical::{critical_speeds, refine_critical, CriticalSpeed};
+pub use branches::{Branch, BranchOptions, BranchPoint, BranchTracker};
+pub use campbell::{campbell, critical_speeds, Campbell, CampbellOptions};
+pub use critical::{refine_critical, CriticalOptions, CriticalSpeed};
+pub use error::DynamicsError;
+pub use mode::ModeSummary;
 pub use model::{cmac_mass, DynMode, DynamicModel, ModelKind};
 pub use participation::{participation, Participation};
-pub use session::{linspace, CampbellView, Session};
 pub use sources::{CoefficientSource, FixedSource, JournalCoefficients, LiveSource, TableSource};
+pub use sweep::{linspace, rpm_to_rad_s};
 pub use tracking::{track_loads, LoadTracking, TrackOptions, TrackPoint, TrackedBranch};
 pub use unbalance::{unbalance_response, NodeResponse, Unbalance, UnbalanceResponse};
-
-use crate::database::DbError;
-use crate::equilibrium::EquilibriumError;
-use crate::rotor::RotorError;
-
-/// rpm → rad/s.
-pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::TAU / 60.0
-}
-
-/// Errors of the dynamic analyses.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum DynamicsError {
-    /// Assembly or eigen-solve failed.
-    #[error("rotor: {0}")]
-    Rotor(#[from] RotorError),
-    /// The database could not be read or looked up.
-    #[error("database: {0}")]
-    Database(#[from] DbError),
-    /// A live equilibrium failed.
-    #[error("equilibrium at {speed_rpm} rpm: {source}")]
-    Equilibrium {
-        /// Speed of the failed state, rpm.
-        speed_rpm: f64,
-        /// The equilibrium error.
-        source: EquilibriumError,
-    },
-    /// A bad argument (empty speed list, non-finite value …).
-    #[error("invalid {name}: {message}")]
-    InvalidArgument {
-        /// Which argument.
-        name: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// The database has no bearing of this name, or the model no journal of it.
-    #[error("bearing `{name}`: {message}")]
-    Bearing {
-        /// Bearing name.
-        name: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// Support coefficients act at a node whose (x, y) DOFs the reduced model does not
-    /// retain.
-    #[error("node {node} is not a retained (boundary) node of the reduced model")]
-    NotRetained {
-        /// The node.
-        node: usize,
-    },
-    /// A speed lies outside the database's speed axis and clamping was not allowed.
-    #[error("speed {speed_rpm} rpm outside the database ({min}–{max} rpm)")]
-    OutOfTable {
-        /// The speed asked for, rpm.
-        speed_rpm: f64,
-        /// Axis minimum, rpm.
-        min: f64,
-        /// Axis maximum, rpm.
-        max: f64,
-    },
-    /// No oscillatory mode to track.
-    #[error("no oscillatory modes at {speed_rpm} rpm")]
-    NoModes {
-        /// Speed, rpm.
-        speed_rpm: f64,
-    },
-}
-
-pub(crate) fn invalid(name: &str, message: impl Into<String>) -> DynamicsError {
-    DynamicsError::InvalidArgument {
-        name: name.into(),
-        message: message.into(),
-    }
-}

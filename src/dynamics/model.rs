@@ -21,7 +21,7 @@
 
 use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
 
-use super::{invalid, DynamicsError};
+use super::error::{invalid, DynamicsError};
 use crate::rotor::modal::{whirl_from_orbits, RIGID_BODY_TOLERANCE};
 use crate::rotor::{dof, quadratic_eigen, Assembly, Complex64, Dof, SupportCoefficients, Whirl};
 

@@ -21,7 +21,7 @@ use nalgebra::DVector;
 use serde::Serialize;
 
 use super::model::DynamicModel;
-use super::DynamicsError;
+use super::error::DynamicsError;
 use crate::rotor::{Complex64, SupportCoefficients};
 
 /// Participation of the supports in one mode (fractions, not %).
@@ -62,7 +62,7 @@ pub fn participation(
         .map(|(i, z)| z.re * kc[i] + z.im * ks[i])
         .sum();
     if !(mm > 0.0 && kk > 0.0) {
-        return Err(super::invalid(
+        return Err(super::error::invalid(
             "mode",
             "zero shape or generalised stiffness",
         ));

@@ -6,7 +6,7 @@
 
 use nalgebra::Matrix2;
 
-use super::{invalid, DynamicsError};
+use super::error::{invalid, DynamicsError};
 use crate::database::{Interpolated, LookupTable};
 use crate::equilibrium::{EquilibriumState, HydrodynamicFilms, PointOptions, Rig};
 use crate::rotor::{Assembly, SupportCoefficients};

@@ -2,7 +2,7 @@
 //!
 //! At each load of the (increasing) list a Campbell sweep gives every synchronous critical
 //! speed with its mode shape. The branches are started from the critical speeds at the first
-//! (lowest) load, labelled as in [`super::campbell::assign_labels`]; at every following load
+//! (lowest) load, labelled as in [`super::labels`]; at every following load
 //! each branch takes the critical-speed mode with the largest cMAC (eq. 18) against its own
 //! preceding state, one-to-one and greedily by descending cMAC, so neighbouring branches (FW
 //! and BW near the same speed) are never interpreted as one. Critical speeds that no branch
@@ -11,12 +11,14 @@
 use nalgebra::DVector;
 use serde::Serialize;
 
-use super::campbell::{assign_by_cmac, campbell, CampbellOptions};
+use super::branches::assign_by_cmac;
+use super::campbell::{campbell, CampbellOptions};
+use super::mode::ModeSummary;
 use super::model::{cmac_mass, DynamicModel};
 use super::participation::{participation, Participation};
 use super::sources::CoefficientSource;
-use super::{invalid, DynamicsError};
-use crate::rotor::{Complex64, Whirl};
+use super::error::{invalid, DynamicsError};
+use crate::rotor::Complex64;
 
 /// Options of a load continuation.
 #[derive(Debug, Clone, PartialEq)]
@@ -43,23 +45,13 @@ pub struct TrackPoint {
     pub load_n: f64,
     /// Critical speed, rpm.
     pub speed_rpm: f64,
-    /// Whirl frequency there, Hz.
-    pub frequency_hz: f64,
-    /// Damping ratio.
-    pub damping_ratio: f64,
-    /// Log decrement.
-    pub log_dec: f64,
-    /// Whirl direction.
-    pub whirl: Whirl,
-    /// Forward share of the orbit radii.
-    pub forward_fraction: f64,
+    /// The mode at the critical speed.
+    #[serde(flatten)]
+    pub mode: ModeSummary,
     /// cMAC with the branch's preceding state (None at the first load).
     pub cmac_prev: Option<f64>,
     /// Support participation at the critical speed.
     pub participation: Participation,
-    /// Mode shape (model coordinates, mass-normalised).
-    #[serde(skip)]
-    pub shape: DVector<Complex64>,
 }
 
 /// One branch continued over the loads.
@@ -117,7 +109,7 @@ pub fn track_loads(
         }
     }
     let copts = CampbellOptions {
-        critical_speeds: true,
+        critical: Some(opts.campbell.critical.clone().unwrap_or_default()),
         ..opts.campbell.clone()
     };
     let mut branches: Vec<TrackedBranch> = Vec::new();
@@ -136,14 +128,13 @@ pub fn track_loads(
                 Ok(Some(TrackPoint {
                     load_n: load,
                     speed_rpm: cr.speed_rpm,
-                    frequency_hz: cr.frequency_hz,
-                    damping_ratio: cr.damping_ratio,
-                    log_dec: cr.log_dec,
-                    whirl: cr.whirl,
-                    forward_fraction: cr.forward_fraction,
+                    mode: cr.mode.clone(),
                     cmac_prev: None,
-                    participation: participation(model, &cr.shape, &cr.coefficients.supports)?,
-                    shape: cr.shape.clone(),
+                    participation: participation(
+                        model,
+                        &cr.mode.shape,
+                        &cr.coefficients.supports,
+                    )?,
                 }))
             })
             .collect::<Result<_, DynamicsError>>()?;
@@ -172,10 +163,11 @@ pub fn track_loads(
                         .flatten()
                         .next()
                         .expect("live")
+                        .mode
                         .shape
                 })
                 .collect();
-            let cand: Vec<&DVector<Complex64>> = crits.iter().map(|c| &c.shape).collect();
+            let cand: Vec<&DVector<Complex64>> = crits.iter().map(|c| &c.mode.shape).collect();
             let pick = assign_by_cmac(model.mass(), &prev, &cand, opts.min_cmac);
             let mut chosen: Vec<Option<TrackPoint>> = vec![None; branches.len()];
             for (&b, p) in live.iter().zip(pick) {
@@ -202,7 +194,7 @@ pub fn track_loads(
         let here: Vec<(usize, &DVector<Complex64>)> = branches
             .iter()
             .enumerate()
-            .filter_map(|(b, br)| br.points[k].as_ref().map(|p| (b, &p.shape)))
+            .filter_map(|(b, br)| br.points[k].as_ref().map(|p| (b, &p.mode.shape)))
             .collect();
         let mut other = vec![0.0f64; branches.len()];
         for (x, &(a, sa)) in here.iter().enumerate() {

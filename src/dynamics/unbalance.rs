@@ -14,7 +14,8 @@ use serde::Serialize;
 
 use super::model::DynamicModel;
 use super::sources::CoefficientSource;
-use super::{campbell::check_speeds, invalid, rpm_to_rad_s, DynamicsError};
+use super::error::{invalid, DynamicsError};
+use super::sweep::{check_speeds, rpm_to_rad_s};
 use crate::rotor::{dof, Complex64, Dof};
 
 /// One unbalance.

@@ -13,31 +13,22 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
 use serde::{Deserialize, Serialize};
 
-/// Whirl direction of a branch.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Whirl {
-    /// Forward whirl (FW): orbit in the sense of spin.
-    Forward,
-    /// Backward whirl (BW).
-    Backward,
-    /// Not classified (mixed or unknown).
-    Unknown,
+/// Whirl direction of a branch: the rotor's own classification (mixed: unclassified).
+pub use crate::rotor::Whirl;
+
+fn whirl_name(w: Whirl) -> &'static str {
+    match w {
+        Whirl::Forward => "FW",
+        Whirl::Backward => "BW",
+        Whirl::Mixed => "mixed",
+    }
 }
 
-impl Whirl {
-    fn name(self) -> &'static str {
-        match self {
-            Whirl::Forward => "FW",
-            Whirl::Backward => "BW",
-            Whirl::Unknown => "mixed",
-        }
-    }
-    fn color(self) -> RGBColor {
-        match self {
-            Whirl::Forward => palette(0),
-            Whirl::Backward => palette(1),
-            Whirl::Unknown => MUTED,
-        }
+fn whirl_color(w: Whirl) -> RGBColor {
+    match w {
+        Whirl::Forward => palette(0),
+        Whirl::Backward => palette(1),
+        Whirl::Mixed => MUTED,
     }
 }
 
@@ -147,7 +138,7 @@ impl CampbellData {
                 "{}{} ({}): {} rpm, {} Hz{}",
                 b.label,
                 if b.label.is_empty() { "branch" } else { "" },
-                b.whirl.name(),
+                whirl_name(b.whirl),
                 format_sig(x, 5),
                 format_sig(y, 4),
                 if unstable { ", unstable" } else { "" }
@@ -185,7 +176,7 @@ impl CampbellData {
                     &[
                         "branch".to_string(),
                         csv_field(&b.label),
-                        b.whirl.name().to_string(),
+                        whirl_name(b.whirl).to_string(),
                         csv_num(*x),
                         csv_num(*y),
                         u.to_string(),
@@ -246,17 +237,17 @@ pub fn draw_campbell<DB: DrawingBackend>(
     check_size(area, style, 240.0, 160.0)?;
     data.validate()?;
     let mut legend = vec![];
-    for w in [Whirl::Forward, Whirl::Backward, Whirl::Unknown] {
+    for w in [Whirl::Forward, Whirl::Backward, Whirl::Mixed] {
         if data.branches.iter().any(|b| b.whirl == w) {
             let name = match w {
                 Whirl::Forward => "forward whirl (FW)",
                 Whirl::Backward => "backward whirl (BW)",
-                Whirl::Unknown => "unclassified",
+                Whirl::Mixed => "unclassified",
             };
             legend.push(LegendItem::new(
                 name,
                 Glyph::Line {
-                    color: w.color(),
+                    color: whirl_color(w),
                     dashed: false,
                 },
             ));
@@ -435,12 +426,12 @@ pub fn draw_campbell<DB: DrawingBackend>(
                     run[0],
                     Shape::Circle,
                     style.pxi(2.5),
-                    b.whirl.color(),
-                    b.whirl.color(),
+                    whirl_color(b.whirl),
+                    whirl_color(b.whirl),
                     1,
                 )?;
             } else {
-                draw_polyline(scr, run.clone(), b.whirl.color(), lw, None)?;
+                draw_polyline(scr, run.clone(), whirl_color(b.whirl), lw, None)?;
             }
         }
         if let Some(last) = runs.last().and_then(|r| r.last()) {
@@ -481,7 +472,7 @@ pub fn draw_campbell<DB: DrawingBackend>(
             &data.branches[k].label,
             (x + style.pxi(4.0), y),
             0.9,
-            data.branches[k].whirl.color(),
+            whirl_color(data.branches[k].whirl),
             HPos::Left,
             VPos::Center,
         )?;

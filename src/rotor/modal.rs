@@ -3,7 +3,7 @@
 //! whirl direction and rigid-body flags; the mass-weighted cMAC of eq. 18.
 
 use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::assembly::{dof, Assembly, Dof, SupportCoefficients};
 use super::eig::{quadratic_eigen, quadratic_eigen_reduced, Complex64, QuadraticEigen};
@@ -26,7 +26,7 @@ pub const WHIRL_AMPLITUDE_FLOOR: f64 = 1e-3;
 pub const WHIRL_PLANAR_TOLERANCE: f64 = 1e-4;
 
 /// Whirl direction of a mode relative to the spin (+z, from +x towards +y).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Whirl {
     /// Every node orbits in the sense of rotation.

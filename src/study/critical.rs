@@ -8,14 +8,15 @@
 //! A thin layer over the dynamics module: a Campbell sweep with live equilibria
 //! ([`crate::dynamics::LiveSource`]) on the study's Craig–Bampton model, whose branches are
 //! continued by cMAC and whose 1X crossings are refined by Brent's method
-//! ([`crate::dynamics::critical_speeds`]); this picks the lowest downward crossing.
+//! ([`crate::dynamics::critical`]); this picks the lowest downward crossing.
 
 use serde::Serialize;
 
 use super::modal::CB_MODES;
 use super::StudyError;
 use crate::dynamics::{
-    campbell, rpm_to_rad_s, CampbellOptions, DynamicModel, DynamicsError, LiveSource,
+    campbell, rpm_to_rad_s, CampbellOptions, CriticalOptions, DynamicModel, DynamicsError,
+    LiveSource,
 };
 use crate::equilibrium::{PointOptions, Rig};
 use crate::rotor::Whirl;
@@ -67,7 +68,10 @@ pub fn first_synchronous_critical(
         .collect();
     let model = DynamicModel::craig_bampton(&rig.assembly, CB_MODES, &[]).map_err(err)?;
     let copts = CampbellOptions {
-        critical_rel_tol: rel_tol,
+        critical: Some(CriticalOptions {
+            rel_tol,
+            ..CriticalOptions::default()
+        }),
         ..CampbellOptions::default()
     };
     let mut src = LiveSource::new(rig, load_n, opts.clone()).map_err(err)?;
@@ -78,7 +82,7 @@ pub fn first_synchronous_critical(
             .points
             .windows(2)
             .find(|w| w[0].speed_rpm <= cr.speed_rpm && cr.speed_rpm <= w[1].speed_rpm)
-            .is_some_and(|w| w[0].frequency_hz > w[0].speed_rpm / 60.0)
+            .is_some_and(|w| w[0].mode.frequency_hz > w[0].speed_rpm / 60.0)
     });
     let Some(cr) = downward else {
         return Ok(None);
@@ -104,9 +108,9 @@ pub fn first_synchronous_critical(
     Ok(Some(FirstCritical {
         load_n,
         speed_rpm: cr.speed_rpm,
-        freq_hz: cr.frequency_hz,
-        whirl: cr.whirl,
-        damping_ratio: cr.damping_ratio,
+        freq_hz: cr.mode.frequency_hz,
+        whirl: cr.mode.whirl,
+        damping_ratio: cr.mode.damping_ratio,
         sub_synchronous_below: below,
         residual_rel: cr.residual_rel,
         evaluations: n_grid + refine_steps,

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::StudyError;
-use crate::equilibrium::{BearingState, EquilibriumState, PointOptions, Rig};
+use crate::equilibrium::{BearingState, EquilibriumState, HydrodynamicFilms, PointOptions, Rig};
 use crate::film::JournalState;
 use crate::plot::{DiskSketch, JournalSketch, RotorSketchData, SketchPlanes, SupportSketch};
 
@@ -88,6 +88,70 @@ pub fn sketch_of(rig: &Rig, state: &EquilibriumState, title: &str) -> RotorSketc
     }
 }
 
+/// A bracket of the load search in [`find_m_r`]: M_r of `journal` minus `target` changes sign
+/// between two states at `speed_rpm`.
+struct Bracket {
+    journal: usize,
+    target: f64,
+    speed_rpm: f64,
+    tol: f64,
+}
+
+impl Bracket {
+    /// Regula falsi (Illinois) in load between `lo` (M_r below target) and `hi` (at or
+    /// above) to |ΔM_r| ≤ `tol`; `None` if 60 steps do not get there.
+    fn refine(
+        &self,
+        rig: &Rig,
+        films: &mut HydrodynamicFilms,
+        mut lo: EquilibriumState,
+        mut hi: EquilibriumState,
+        opts: &PointOptions,
+        evaluations: &mut usize,
+    ) -> Result<Option<EquilibriumState>, StudyError> {
+        let (journal, target, speed_rpm, tol) =
+            (self.journal, self.target, self.speed_rpm, self.tol);
+        let m = |s: &EquilibriumState| s.bearings[journal].m_r - target;
+        let (mut glo, mut ghi) = (m(&lo), m(&hi));
+        let mut side = 0i32;
+        let mut best = if glo.abs() < ghi.abs() {
+            lo.clone()
+        } else {
+            hi.clone()
+        };
+        for _ in 0..60 {
+            if m(&best).abs() <= tol {
+                break;
+            }
+            let (a, b) = (lo.load_n, hi.load_n);
+            let f = (a * ghi - b * glo) / (ghi - glo);
+            let f = if f > a && f < b { f } else { 0.5 * (a + b) };
+            *evaluations += 1;
+            let s = rig.solve(films, f, speed_rpm, Some(&lo), opts)?;
+            let gs = m(&s);
+            if gs.abs() < m(&best).abs() {
+                best = s.clone();
+            }
+            if gs < 0.0 {
+                lo = s;
+                glo = gs;
+                if side == -1 {
+                    ghi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = s;
+                ghi = gs;
+                if side == 1 {
+                    glo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok((m(&best).abs() <= tol).then_some(best))
+    }
+}
+
 /// Continuation in load from `0` in steps of `step_n` (halved on failure down to
 /// `step_n / 64`) up to `max_load_n` until M_r of `journal` reaches `target`, then
 /// regula falsi (Illinois) in load to |ΔM_r| ≤ `tol`. Returns the case (with
@@ -141,44 +205,14 @@ pub fn find_m_r(
     let found = match hi {
         None if m(&lo).abs() <= tol => Some(lo.clone()),
         None => None,
-        Some(mut hi) => {
-            let (mut glo, mut ghi) = (m(&lo), m(&hi));
-            let mut side = 0i32;
-            let mut best = if glo.abs() < ghi.abs() {
-                lo.clone()
-            } else {
-                hi.clone()
+        Some(hi) => {
+            let bracket = Bracket {
+                journal,
+                target,
+                speed_rpm,
+                tol,
             };
-            for _ in 0..60 {
-                if m(&best).abs() <= tol {
-                    break;
-                }
-                let (a, b) = (lo.load_n, hi.load_n);
-                let f = (a * ghi - b * glo) / (ghi - glo);
-                let f = if f > a && f < b { f } else { 0.5 * (a + b) };
-                evaluations += 1;
-                let s = rig.solve(&mut films, f, speed_rpm, Some(&lo), opts)?;
-                let gs = m(&s);
-                if gs.abs() < m(&best).abs() {
-                    best = s.clone();
-                }
-                if gs < 0.0 {
-                    lo = s;
-                    glo = gs;
-                    if side == -1 {
-                        ghi *= 0.5;
-                    }
-                    side = -1;
-                } else {
-                    hi = s;
-                    ghi = gs;
-                    if side == 1 {
-                        glo *= 0.5;
-                    }
-                    side = 1;
-                }
-            }
-            (m(&best).abs() <= tol).then_some(best)
+            bracket.refine(rig, &mut films, lo, hi, opts, &mut evaluations)?
         }
     };
     let reached = found.is_some();

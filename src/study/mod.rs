@@ -23,7 +23,7 @@ pub mod validation;
 
 use serde::Serialize;
 
-use crate::database::{Database, DbError, LambdaRms};
+use crate::database::{Database, DbError};
 use crate::equilibrium::{EquilibriumError, PointOptions, Rig};
 use crate::film::FilmError;
 
@@ -31,6 +31,8 @@ pub use critical::{first_synchronous_critical, FirstCritical};
 pub use film_states::{find_m_r, FilmCase};
 pub use support::{LoadColumn, TraceChanges};
 pub use validation::ValidationRow;
+
+pub use crate::view::database::{DatabaseSummary, MrRanges};
 
 /// Why the study could not be run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -145,43 +147,6 @@ impl StudyOptions {
     }
 }
 
-/// What the database says (λ_RMS, converged fraction, largest inclination).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DatabaseSummary {
-    /// Where it came from (e.g. the shipped file's path, or "built for this report").
-    pub source: String,
-    /// Loads × speeds.
-    pub grid: (usize, usize),
-    /// Load range, N, and speed range, rpm.
-    pub ranges: ((f64, f64), (f64, f64)),
-    /// Converged states.
-    pub converged: usize,
-    /// All states.
-    pub states: usize,
-    /// λ_RMS with its bootstrap CI (None if degenerate).
-    pub lambda: Option<LambdaRms>,
-    /// Largest centreline inclination over the valid entries, degrees.
-    pub max_inclination_deg: f64,
-    /// M_r(J4) increase over 0 → 25 N at every speed of the database that has both ends,
-    /// (min, max) %, and the M_r ratios J4/J1, J4/J3 at 25 N (min, max).
-    pub m_r_ranges: Option<MrRanges>,
-}
-
-/// Ranges over the speeds of a database (paper §3.1's "266.5 %–402.2 %" etc.).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MrRanges {
-    /// Load of the comparison, N (25).
-    pub load_n: f64,
-    /// M_r(J4) change 0 → load, (min, max) %.
-    pub j4_increase_pct: (f64, f64),
-    /// M_r(J4)/M_r(J1) at the load, (min, max).
-    pub ratio_j4_j1: (f64, f64),
-    /// M_r(J4)/M_r(J3) at the load, (min, max).
-    pub ratio_j4_j3: (f64, f64),
-    /// Speeds that had both states.
-    pub n_speeds: usize,
-}
-
 /// Everything the report shows.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Study {
@@ -238,17 +203,6 @@ pub fn summarize_database(
     bootstrap_samples: usize,
     m_r_load_n: f64,
 ) -> DatabaseSummary {
-    let lambda = db
-        .lambda_rms(bootstrap_samples, crate::database::DEFAULT_BOOTSTRAP_SEED)
-        .ok();
-    let mut max_gamma = 0.0f64;
-    for (_, _, s) in db.cells() {
-        for (b, r) in s.bearings.iter().enumerate() {
-            if s.is_valid(b) {
-                max_gamma = max_gamma.max(r.gamma);
-            }
-        }
-    }
     let names = &db.meta().bearing_names;
     let m_r_ranges = (|| {
         let (j1, j3, j4) = (
@@ -287,16 +241,9 @@ pub fn summarize_database(
             n_speeds: inc.len(),
         })
     })();
-    let (l, s) = (db.loads(), db.speeds());
     DatabaseSummary {
-        source: source.to_string(),
-        grid: (db.n_loads(), db.n_speeds()),
-        ranges: ((l[0], l[l.len() - 1]), (s[0], s[s.len() - 1])),
-        converged: db.converged_states(),
-        states: db.n_cells(),
-        lambda,
-        max_inclination_deg: max_gamma.to_degrees(),
         m_r_ranges,
+        ..DatabaseSummary::new(db, source, bootstrap_samples)
     }
 }
 
@@ -326,6 +273,111 @@ pub fn build_database(
         },
     )?;
     Ok(db)
+}
+
+/// Fig. 9: J4 at each target M_r, continued in load from one target to the next; with J4's
+/// K_xy at each state.
+fn fig9_cases(
+    rig: &Rig,
+    j4: usize,
+    opts: &StudyOptions,
+    progress: &mut dyn FnMut(&str),
+    solved: &mut usize,
+) -> Result<(Vec<FilmCase>, Vec<f64>), StudyError> {
+    let p = &opts.point;
+    let mut fig9 = Vec::new();
+    let mut fig9_kxy_j4 = Vec::new();
+    let mut cont = None;
+    for &t in &opts.fig9_targets {
+        progress(&format!("Fig. 9: J4 at M_r = {t}"));
+        let (case, next) = find_m_r(
+            rig,
+            j4,
+            opts.fig9_speed_rpm,
+            t,
+            cont.take(),
+            opts.fig9_step_n,
+            opts.fig9_max_load_n,
+            opts.fig9_tol,
+            p,
+        )?;
+        *solved += case.evaluations;
+        fig9_kxy_j4.push(case.bearing.k[0][1]);
+        cont = next;
+        fig9.push(case);
+    }
+
+    Ok((fig9, fig9_kxy_j4))
+}
+
+/// Figs. 10–11 for J4 up to the largest Fig. 9 load at the coefficient speed (when that
+/// exceeds the load range), with the M_r of J4's K_xy sign changes along it.
+fn j4_extended_column(
+    rig: &Rig,
+    j4: usize,
+    opts: &StudyOptions,
+    fig9: &[FilmCase],
+    progress: &mut dyn FnMut(&str),
+    solved: &mut usize,
+) -> Result<(Option<LoadColumn>, Vec<f64>), StudyError> {
+    let p = &opts.point;
+    let f_ext = fig9
+        .iter()
+        .filter(|c| c.speed_rpm == opts.coefficient_speed_rpm)
+        .map(|c| c.load_n)
+        .fold(f64::NAN, f64::max);
+    let last_load = opts.loads_n.last().copied().unwrap_or(0.0);
+    let j4_extended = if f_ext > last_load {
+        progress(&format!("Figs. 10–11: J4 up to F = {f_ext:.1} N"));
+        let n = opts.loads_n.len().max(2);
+        let loads = linspace(opts.loads_n[0], f_ext, 2 * n);
+        let c = support::solve_column(rig, &loads, opts.coefficient_speed_rpm, p)?;
+        *solved += c.loads_n.len();
+        Some(c)
+    } else {
+        None
+    };
+    let kxy_sign_changes_j4_extended = j4_extended
+        .as_ref()
+        .map(|c| {
+            let pts: Vec<(f64, f64)> = (0..c.loads_n.len())
+                .filter_map(|i| c.at(i, j4).map(|r| (r.m_r, r.k[0][1])))
+                .collect();
+            support::sign_changes(&pts)
+        })
+        .unwrap_or_default();
+
+    Ok((j4_extended, kxy_sign_changes_j4_extended))
+}
+
+/// The database statistics: of the given database, or of one built on
+/// `opts.database_grid`.
+fn database_summary(
+    rig: &Rig,
+    database: Option<(&Database, &str)>,
+    opts: &StudyOptions,
+    progress: &mut dyn FnMut(&str),
+    solved: &mut usize,
+) -> Result<DatabaseSummary, StudyError> {
+    let p = &opts.point;
+    Ok(match database {
+        Some((db, source)) => summarize_database(db, source, opts.bootstrap_samples, 25.0),
+        None => {
+            let (l, s) = &opts.database_grid;
+            let db = build_database(rig, l, s, p, progress)?;
+            *solved += db.n_cells();
+            summarize_database(
+                &db,
+                &format!(
+                    "built for this report ({} loads × {} speeds)",
+                    l.len(),
+                    s.len()
+                ),
+                opts.bootstrap_samples,
+                25.0,
+            )
+        }
+    })
 }
 
 /// Runs the study on `rig`. `database`: a database of this rig (with a description of its
@@ -371,53 +423,10 @@ pub fn run(
         .collect();
     let kxy_sign_changes_j4 = support::sign_changes(&kxy);
 
-    let mut fig9 = Vec::new();
-    let mut fig9_kxy_j4 = Vec::new();
-    let mut cont = None;
-    for &t in &opts.fig9_targets {
-        progress(&format!("Fig. 9: J4 at M_r = {t}"));
-        let (case, next) = find_m_r(
-            rig,
-            j4,
-            opts.fig9_speed_rpm,
-            t,
-            cont.take(),
-            opts.fig9_step_n,
-            opts.fig9_max_load_n,
-            opts.fig9_tol,
-            p,
-        )?;
-        solved += case.evaluations;
-        fig9_kxy_j4.push(case.bearing.k[0][1]);
-        cont = next;
-        fig9.push(case);
-    }
+    let (fig9, fig9_kxy_j4) = fig9_cases(rig, j4, opts, progress, &mut solved)?;
 
-    let f_ext = fig9
-        .iter()
-        .filter(|c| c.speed_rpm == opts.coefficient_speed_rpm)
-        .map(|c| c.load_n)
-        .fold(f64::NAN, f64::max);
-    let last_load = opts.loads_n.last().copied().unwrap_or(0.0);
-    let j4_extended = if f_ext > last_load {
-        progress(&format!("Figs. 10–11: J4 up to F = {f_ext:.1} N"));
-        let n = opts.loads_n.len().max(2);
-        let loads = linspace(opts.loads_n[0], f_ext, 2 * n);
-        let c = support::solve_column(rig, &loads, opts.coefficient_speed_rpm, p)?;
-        solved += c.loads_n.len();
-        Some(c)
-    } else {
-        None
-    };
-    let kxy_sign_changes_j4_extended = j4_extended
-        .as_ref()
-        .map(|c| {
-            let pts: Vec<(f64, f64)> = (0..c.loads_n.len())
-                .filter_map(|i| c.at(i, j4).map(|r| (r.m_r, r.k[0][1])))
-                .collect();
-            support::sign_changes(&pts)
-        })
-        .unwrap_or_default();
+    let (j4_extended, kxy_sign_changes_j4_extended) =
+        j4_extended_column(rig, j4, opts, &fig9, progress, &mut solved)?;
 
     progress("Fig. 12: first synchronous critical speed");
     let f0 = opts.loads_n.first().copied().unwrap_or(0.0);
@@ -442,24 +451,7 @@ pub fn run(
         None => None,
     };
 
-    let database = match database {
-        Some((db, source)) => summarize_database(db, source, opts.bootstrap_samples, 25.0),
-        None => {
-            let (l, s) = &opts.database_grid;
-            let db = build_database(rig, l, s, p, progress)?;
-            solved += db.n_cells();
-            summarize_database(
-                &db,
-                &format!(
-                    "built for this report ({} loads × {} speeds)",
-                    l.len(),
-                    s.len()
-                ),
-                opts.bootstrap_samples,
-                25.0,
-            )
-        }
-    };
+    let database = database_summary(rig, database, opts, progress, &mut solved)?;
 
     let modal = if opts.modal_loads_n.is_empty() {
         None

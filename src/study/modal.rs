@@ -9,7 +9,7 @@
 use serde::Serialize;
 
 use super::StudyError;
-use crate::dynamics::plots as dplots;
+use crate::view::dynamics as dplots;
 use crate::dynamics::{
     self, campbell, track_loads, Campbell, CampbellOptions, CoefficientSource, DynamicModel,
     LiveSource, LoadTracking, TrackOptions,
@@ -291,8 +291,8 @@ impl ModalStudy {
             .flat_map(|b| {
                 b.points
                     .iter()
-                    .filter(|p| p.damping_ratio < 0.0)
-                    .map(move |p| (p.speed_rpm, b.label.clone(), p.frequency_hz))
+                    .filter(|p| p.mode.damping_ratio < 0.0)
+                    .map(move |p| (p.speed_rpm, b.label.clone(), p.mode.frequency_hz))
             })
             .min_by(|a, b| a.0.total_cmp(&b.0))
     }

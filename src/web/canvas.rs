@@ -272,8 +272,8 @@ impl Charts {
         }
     }
 
-    /// Decodes the database file; returns its summary `{loads, speeds, bearings, lambda,
-    /// converged_fraction, description}` or throws (missing/corrupt file: the page shows a
+    /// Decodes the database file; returns its summary (`crate::view::DatabaseSummary`:
+    /// `{grid, ranges, converged, states, lambda: {lambda, ci_low, ci_high, …}, …}`) or throws (missing/corrupt file: the page shows a
     /// banner and keeps drawing the live charts).
     #[wasm_bindgen(js_name = loadDatabase)]
     pub fn load_database(&mut self, bytes: &[u8]) -> Result<JsValue, JsError> {

@@ -62,25 +62,11 @@ impl ChartData {
     }
 }
 
-/// Summary of a decoded database, for the page's status line.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DatabaseSummary {
-    /// Load axis: first, last, count.
-    pub loads: [f64; 3],
-    /// Speed axis: first, last, count (rpm).
-    pub speeds: [f64; 3],
-    /// Bearing names.
-    pub bearings: Vec<String>,
-    /// λ of the stored M_r.
-    pub lambda: f64,
-    /// Converged states / all states.
-    pub converged_fraction: f64,
-    /// The builder's description.
-    pub description: String,
-    /// λ_RMS = √(Σ ε² / Σ q_r²) over the valid entries: the λ for which both terms of M_r
-    /// weigh the same over the database (`None` if undefined, e.g. no inclination at all).
-    pub lambda_rms: Option<f64>,
-}
+pub use crate::view::DatabaseSummary;
+
+/// Bootstrap samples of the λ_RMS CI in the page's database summary (the page shows λ_RMS;
+/// fewer samples than the study's 1000 keep the page load quick).
+const PAGE_BOOTSTRAP_SAMPLES: usize = 200;
 
 /// Geometry of the default rig the sketch needs (from the model, not the solve).
 #[derive(Debug, Clone, PartialEq)]
@@ -208,16 +194,7 @@ impl Board {
     pub fn load_database(&mut self, bytes: &[u8]) -> Result<DatabaseSummary, DbError> {
         let db = Database::from_bytes(bytes)?;
         let table = db.lookup_table()?;
-        let (l, s) = (db.loads(), db.speeds());
-        let summary = DatabaseSummary {
-            loads: [l[0], l[l.len() - 1], l.len() as f64],
-            speeds: [s[0], s[s.len() - 1], s.len() as f64],
-            bearings: db.meta().bearing_names.clone(),
-            lambda: db.meta().lambda,
-            converged_fraction: db.converged_fraction(),
-            description: db.meta().description.clone(),
-            lambda_rms: crate::database::lambda_rms(&db.lambda_clusters()).ok(),
-        };
+        let summary = DatabaseSummary::new(&db, "data/default-rig.rldb", PAGE_BOOTSTRAP_SAMPLES);
         self.db_lambda = db.meta().lambda;
         self.table = Some(table);
         Ok(summary)

@@ -177,15 +177,15 @@ fn database_charts_follow_the_database_and_mark_the_live_point() {
     let (db, states) = small_database(&mut s);
     let mut board = Board::new();
     let summary = board.load_database(&db.to_bytes()).unwrap();
-    assert_eq!(summary.loads, [0.0, 30.0, 2.0]);
-    assert_eq!(summary.converged_fraction, 1.0);
+    assert_eq!((summary.ranges.0, summary.grid.0), ((0.0, 30.0), 2));
+    assert_eq!(summary.converged_fraction(), 1.0);
     let (se, sq) = states
         .iter()
         .flat_map(|s| &s.bearings)
         .fold((0.0, 0.0), |(a, b), x| {
             (a + x.eccentricity.powi(2), b + x.q_r.powi(2))
         });
-    let lr = summary.lambda_rms.unwrap();
+    let lr = summary.lambda.as_ref().unwrap().lambda;
     assert!((lr - (se / sq).sqrt()).abs() < 1e-12 * lr, "{lr}");
     // live point exactly on a database node: the curves pass through the marker
     board.set_live(states[1].clone()); // F = 30 N, 2000 rpm

@@ -1,49 +1,28 @@
-//! Conversion of the dynamic results to the chart data of [`crate::plot`] (Campbell
-//! diagram, mode shapes, participation bars).
+//! The chart data of the dynamic results ([`crate::dynamics`] → [`crate::plot`]): the
+//! Campbell diagram, mode shapes at the critical speeds, participation bars and the list of
+//! critical speeds, as the page and the study report show them.
 
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
-use super::campbell::Campbell;
-use super::critical::CriticalSpeed;
-use super::model::DynamicModel;
-use super::participation::participation;
-use super::DynamicsError;
+use crate::dynamics::{participation, Campbell, CriticalSpeed, DynamicModel, DynamicsError};
 use crate::plot::{
     BarSeries, CampbellBranch, CampbellData, CriticalSpeed as PlotCritical, ModeBranch,
     ModeShapeCurve, ModeShapeData, ParticipationData, ParticipationMeasure, ShaftMark,
-    Whirl as PlotWhirl,
 };
 use crate::rotor::{Assembly, Complex64, RotorModel, SupportCoefficients, Whirl};
-
-/// The plot's whirl of a rotor whirl (mixed → unknown).
-pub fn plot_whirl(w: Whirl) -> PlotWhirl {
-    match w {
-        Whirl::Forward => PlotWhirl::Forward,
-        Whirl::Backward => PlotWhirl::Backward,
-        Whirl::Mixed => PlotWhirl::Unknown,
-    }
-}
 
 /// A critical speed as the page lists it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CriticalSummary {
     /// Branch label (FW, BW, H1, …).
     pub label: String,
-    /// Whirl at the crossing: "forward", "backward" or "mixed".
-    pub whirl: String,
+    /// Whirl at the crossing ("forward", "backward" or "mixed" in JSON).
+    pub whirl: Whirl,
     /// Critical speed, rpm.
     pub speed_rpm: f64,
     /// Frequency there, Hz.
     pub freq_hz: f64,
-}
-
-fn whirl_name(w: Whirl) -> &'static str {
-    match w {
-        Whirl::Forward => "forward",
-        Whirl::Backward => "backward",
-        Whirl::Mixed => "mixed",
-    }
 }
 
 /// Every critical speed of the diagram, sorted by speed.
@@ -52,9 +31,9 @@ pub fn critical_summaries(c: &Campbell) -> Vec<CriticalSummary> {
         .into_iter()
         .map(|cr| CriticalSummary {
             label: cr.label.clone(),
-            whirl: whirl_name(cr.whirl).into(),
+            whirl: cr.mode.whirl,
             speed_rpm: cr.speed_rpm,
-            freq_hz: cr.frequency_hz,
+            freq_hz: cr.mode.frequency_hz,
         })
         .collect()
 }
@@ -68,10 +47,10 @@ pub fn campbell_data(c: &Campbell, title: &str) -> CampbellData {
             .iter()
             .map(|b| CampbellBranch {
                 label: b.label.clone(),
-                whirl: plot_whirl(b.whirl()),
+                whirl: b.whirl(),
                 speed_rpm: b.points.iter().map(|p| p.speed_rpm).collect(),
-                freq_hz: b.points.iter().map(|p| p.frequency_hz).collect(),
-                unstable: b.points.iter().map(|p| p.damping_ratio < 0.0).collect(),
+                freq_hz: b.points.iter().map(|p| p.mode.frequency_hz).collect(),
+                unstable: b.points.iter().map(|p| p.mode.damping_ratio < 0.0).collect(),
             })
             .collect(),
         excitation_orders: vec![1.0],
@@ -81,7 +60,7 @@ pub fn campbell_data(c: &Campbell, title: &str) -> CampbellData {
             .map(|cr| PlotCritical {
                 label: cr.label.clone(),
                 speed_rpm: cr.speed_rpm,
-                freq_hz: cr.frequency_hz,
+                freq_hz: cr.mode.frequency_hz,
             })
             .collect(),
         current_speed_rpm: None,
@@ -115,7 +94,7 @@ fn shown_states(c: &Campbell) -> Vec<Shown<'_>> {
             .map(|cr| Shown {
                 label: cr.label.clone(),
                 speed_rpm: cr.speed_rpm,
-                shape: &cr.shape,
+                shape: &cr.mode.shape,
                 supports: &cr.coefficients.supports,
             })
             .collect();
@@ -131,7 +110,7 @@ fn shown_states(c: &Campbell) -> Vec<Shown<'_>> {
             Some(Shown {
                 label: b.label.clone(),
                 speed_rpm: p.speed_rpm,
-                shape: &p.shape,
+                shape: &p.mode.shape,
                 supports: &coef.supports,
             })
         })

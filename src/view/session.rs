@@ -1,18 +1,17 @@
-//! An interactive session on one rig and one database: the Craig–Bampton model is built
-//! once, then each Campbell request at a new end load is a speed sweep of small eigen-solves
-//! (what the page's `DynamicsSession` calls; pure Rust so that native tests and benches can
-//! run it).
+//! The page's dynamics session on one rig and one database: the Craig–Bampton model is
+//! built once, then each Campbell request at a new end load is a speed sweep of small
+//! eigen-solves, returned as the page's charts (what the page's `DynamicsSession` calls;
+//! pure Rust so that native tests and benches can run it).
 
 use serde::{Deserialize, Serialize};
 
-use super::campbell::{campbell, Campbell, CampbellOptions};
-use super::model::DynamicModel;
-use super::plots::{
+use super::dynamics::{
     campbell_data, critical_summaries, mode_shape_data, participation_data, CriticalSummary,
 };
-use super::sources::TableSource;
-use super::{invalid, DynamicsError};
 use crate::database::{Database, LookupTable};
+use crate::dynamics::{
+    campbell, linspace, Campbell, CampbellOptions, DynamicModel, DynamicsError, TableSource,
+};
 use crate::plot::{CampbellData, ModeShapeData, ParticipationData};
 use crate::rotor::{Assembly, RotorModel};
 
@@ -116,26 +115,4 @@ impl Session {
             critical_speeds: critical_summaries(&c),
         })
     }
-}
-
-/// `n` equally spaced values from `a` to `b` inclusive (n = 1: just `a`).
-pub fn linspace(a: f64, b: f64, n: usize) -> Result<Vec<f64>, DynamicsError> {
-    if !(a.is_finite() && b.is_finite()) || n == 0 || (n > 1 && b <= a) {
-        return Err(invalid(
-            "range",
-            format!("{a}:{b}:{n} needs finite ends, max > min and n ≥ 1"),
-        ));
-    }
-    if n == 1 {
-        return Ok(vec![a]);
-    }
-    Ok((0..n)
-        .map(|i| {
-            if i + 1 == n {
-                b
-            } else {
-                a + (b - a) * i as f64 / (n - 1) as f64
-            }
-        })
-        .collect())
 }
