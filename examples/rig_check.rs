@@ -468,7 +468,6 @@ fn check_convergence(ck: &mut Checker, grid: bool) {
         }
     }
     println!("    => {}", verdict(c2));
-
 }
 
 /// Criteria 3–5 on the load sweep at 3000 rpm (and 2884 rpm for criterion 5).

@@ -10,9 +10,8 @@ use nalgebra::Matrix2;
 use rotorlab::database::{BearingRecord, Database, DatabaseMeta, StateRecord};
 use rotorlab::dynamics::{
     campbell, participation, rpm_to_rad_s, track_loads, unbalance_response, BranchOptions,
-    CampbellOptions,
-    CoefficientSource, DynamicModel, DynamicsError, FixedSource, JournalCoefficients, TableSource,
-    TrackOptions, Unbalance,
+    CampbellOptions, CoefficientSource, DynamicModel, DynamicsError, FixedSource,
+    JournalCoefficients, TableSource, TrackOptions, Unbalance,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
 use rotorlab::rotor::{Assembly, RotorModel, SupportCoefficients, Whirl};
@@ -257,7 +256,8 @@ fn a_crossing_pair_is_tracked_without_swapping() {
                 || (br.points[0].mode.frequency_hz - fy).abs() < 1e-4 * fy;
             if cyl {
                 for (p, q) in fw.points.iter().zip(&br.points) {
-                    let cm = rotorlab::dynamics::cmac_mass(model.mass(), &p.mode.shape, &q.mode.shape);
+                    let cm =
+                        rotorlab::dynamics::cmac_mass(model.mass(), &p.mode.shape, &q.mode.shape);
                     assert!(cm < 1e-2, "cMAC {cm} at {} rpm", p.speed_rpm);
                 }
             }

@@ -6,10 +6,10 @@
 mod common;
 
 use rotorlab::database::Database;
-use rotorlab::view::CriticalSummary;
-use rotorlab::view::{CampbellView, Session};
 use rotorlab::plot::{CampbellData, ModeShapeData, ParticipationData};
 use rotorlab::rotor::RotorModel;
+use rotorlab::view::CriticalSummary;
+use rotorlab::view::{CampbellView, Session};
 use rotorlab::web_dynamics::DynamicsSession;
 use wasm_bindgen_test::wasm_bindgen_test;
 

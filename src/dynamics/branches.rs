@@ -209,7 +209,14 @@ impl<'m> BranchTracker<'m> {
             .collect();
         let prev: Vec<&DVector<Complex64>> = live
             .iter()
-            .map(|&b| &self.branches[b].points.last().expect("non-empty").mode.shape)
+            .map(|&b| {
+                &self.branches[b]
+                    .points
+                    .last()
+                    .expect("non-empty")
+                    .mode
+                    .shape
+            })
             .collect();
         let cand: Vec<&DVector<Complex64>> = modes.iter().map(|m| &m.shape).collect();
         let pick = assign_by_cmac(self.mass, &prev, &cand, self.opts.min_continuation_cmac);
@@ -270,7 +277,9 @@ mod tests {
     use nalgebra::DMatrix;
 
     fn unit(n: usize, i: usize) -> DVector<Complex64> {
-        DVector::from_fn(n, |k, _| Complex64::new(if k == i { 1.0 } else { 0.0 }, 0.0))
+        DVector::from_fn(n, |k, _| {
+            Complex64::new(if k == i { 1.0 } else { 0.0 }, 0.0)
+        })
     }
 
     fn mode(f: f64, shape: DVector<Complex64>) -> DynMode {
@@ -311,7 +320,8 @@ mod tests {
             .unwrap();
         let (b, max_inter) = t.finish();
         assert_eq!(b.len(), 2);
-        let f = |k: usize| -> Vec<f64> { b[k].points.iter().map(|p| p.mode.frequency_hz).collect() };
+        let f =
+            |k: usize| -> Vec<f64> { b[k].points.iter().map(|p| p.mode.frequency_hz).collect() };
         assert_eq!(f(0), vec![10.0, 16.0]);
         assert_eq!(f(1), vec![20.0, 14.0]);
         assert_eq!(b[0].points[1].cmac_prev, Some(1.0));

@@ -20,8 +20,8 @@
 use nalgebra::DVector;
 use serde::Serialize;
 
-use super::model::DynamicModel;
 use super::error::DynamicsError;
+use super::model::DynamicModel;
 use crate::rotor::{Complex64, SupportCoefficients};
 
 /// Participation of the supports in one mode (fractions, not %).

@@ -4,9 +4,9 @@
 //! ([`super::critical`]) and the unbalance response ([`super::unbalance`]) all walk speeds
 //! this way.
 
+use super::error::{invalid, DynamicsError};
 use super::model::{DynMode, DynamicModel};
 use super::sources::{CoefficientSource, JournalCoefficients};
-use super::error::{invalid, DynamicsError};
 
 /// rpm → rad/s.
 pub fn rpm_to_rad_s(rpm: f64) -> f64 {

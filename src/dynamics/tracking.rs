@@ -13,11 +13,11 @@ use serde::Serialize;
 
 use super::branches::assign_by_cmac;
 use super::campbell::{campbell, CampbellOptions};
+use super::error::{invalid, DynamicsError};
 use super::mode::ModeSummary;
 use super::model::{cmac_mass, DynamicModel};
 use super::participation::{participation, Participation};
 use super::sources::CoefficientSource;
-use super::error::{invalid, DynamicsError};
 use crate::rotor::Complex64;
 
 /// Options of a load continuation.
@@ -130,11 +130,7 @@ pub fn track_loads(
                     speed_rpm: cr.speed_rpm,
                     mode: cr.mode.clone(),
                     cmac_prev: None,
-                    participation: participation(
-                        model,
-                        &cr.mode.shape,
-                        &cr.coefficients.supports,
-                    )?,
+                    participation: participation(model, &cr.mode.shape, &cr.coefficients.supports)?,
                 }))
             })
             .collect::<Result<_, DynamicsError>>()?;

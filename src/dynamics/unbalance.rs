@@ -12,9 +12,9 @@
 use nalgebra::DVector;
 use serde::Serialize;
 
+use super::error::{invalid, DynamicsError};
 use super::model::DynamicModel;
 use super::sources::CoefficientSource;
-use super::error::{invalid, DynamicsError};
 use super::sweep::{check_speeds, rpm_to_rad_s};
 use crate::rotor::{dof, Complex64, Dof};
 

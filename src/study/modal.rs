@@ -9,7 +9,6 @@
 use serde::Serialize;
 
 use super::StudyError;
-use crate::view::dynamics as dplots;
 use crate::dynamics::{
     self, campbell, track_loads, Campbell, CampbellOptions, CoefficientSource, DynamicModel,
     LiveSource, LoadTracking, TrackOptions,
@@ -18,6 +17,7 @@ use crate::equilibrium::{PointOptions, Rig};
 use crate::plot::{
     BarSeries, CampbellData, ModeShapeData, ParticipationData, ParticipationMeasure,
 };
+use crate::view::dynamics as dplots;
 
 /// Fixed-interface modes of the Craig–Bampton model (the dynamics module's reduced model,
 /// checked against the full one there).

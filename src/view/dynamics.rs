@@ -50,7 +50,11 @@ pub fn campbell_data(c: &Campbell, title: &str) -> CampbellData {
                 whirl: b.whirl(),
                 speed_rpm: b.points.iter().map(|p| p.speed_rpm).collect(),
                 freq_hz: b.points.iter().map(|p| p.mode.frequency_hz).collect(),
-                unstable: b.points.iter().map(|p| p.mode.damping_ratio < 0.0).collect(),
+                unstable: b
+                    .points
+                    .iter()
+                    .map(|p| p.mode.damping_ratio < 0.0)
+                    .collect(),
             })
             .collect(),
         excitation_orders: vec![1.0],
