@@ -26,7 +26,7 @@
 //! * [`unbalance`] — steady-state unbalance response.
 //!
 //! Nothing here knows of charts or the browser: the chart data and the page's session are
-//! built from these results in [`crate::view`].
+//! built from these results in the presentation layer (`src/view/`).
 //!
 //! Units: speeds in rpm at the API (rad/s inside), frequencies in Hz, SI otherwise.
 
