@@ -234,8 +234,9 @@ fn equilibrium_point(c: &mut Criterion) {
 /// (`database::build::solve_column`, serial), at the slowest (1000 rpm) and a mid speed;
 /// throughput in states/s.
 fn db_build_column(c: &mut Criterion) {
-    use rotorlab::database::build::{linspace, solve_column, BuildOptions};
+    use rotorlab::database::build::{solve_column, BuildOptions};
     use rotorlab::equilibrium::Rig;
+    use rotorlab::units::linspace;
     let rig = Rig::default_rig().expect("default rig");
     let loads = linspace(0.0, 30.0, 31);
     let opts = BuildOptions::default();

@@ -31,6 +31,7 @@ pub mod film;
 pub mod plot;
 pub mod rotor;
 pub mod study;
+pub mod units;
 pub mod web;
 /// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
 #[cfg(target_arch = "wasm32")]

@@ -655,7 +655,7 @@ fn angles_interpolate_as_directions() {
         (1, 1, 0.5),
     ] {
         let mut st = db.state(i, j).unwrap().clone();
-        st.bearings[0].phi = phi;
+        st.bearings[0].attitude_rad = phi;
         db.set_state(i, j, st).unwrap();
     }
     let table = db.lookup_table().unwrap();
@@ -663,13 +663,13 @@ fn angles_interpolate_as_directions() {
     // Midway between π − 0.05 and −π + 0.05 is π (not 0).
     let r = table.lookup(0.5 * (l[0] + l[1]), s[0]).unwrap();
     assert!(
-        (r.bearings[0].phi.abs() - pi).abs() < 1e-12,
+        (r.bearings[0].attitude_rad.abs() - pi).abs() < 1e-12,
         "{}",
-        r.bearings[0].phi
+        r.bearings[0].attitude_rad
     );
     // Between 0.3 and 0.5 the midpoint is 0.4 (symmetric directions).
     let r = table.lookup(0.5 * (l[0] + l[1]), s[1]).unwrap();
-    assert!((r.bearings[0].phi - 0.4).abs() < 1e-12);
+    assert!((r.bearings[0].attitude_rad - 0.4).abs() < 1e-12);
 }
 
 #[test]
@@ -819,7 +819,7 @@ fn a_bearing_without_converged_entries_cannot_be_filled() {
 
 fn set_eps_q(db: &mut Database, i: usize, j: usize, b: usize, eps: f64, q_r: f64) {
     let mut st = db.state(i, j).unwrap().clone();
-    st.bearings[b].eps = eps;
+    st.bearings[b].eccentricity = eps;
     st.bearings[b].q_r = q_r;
     db.set_state(i, j, st).unwrap();
 }
@@ -841,12 +841,12 @@ fn lambda_is_exact_for_proportional_data_and_ignores_unconverged_states() {
     for (i, j) in [(6, 0), (6, 1), (5, 0)] {
         let mut st = db.state(i, j).unwrap().clone();
         st.converged = false;
-        st.bearings[0].eps = 1e6;
+        st.bearings[0].eccentricity = 1e6;
         db.set_state(i, j, st).unwrap();
     }
     let mut st = db.state(0, 0).unwrap().clone();
     st.bearings[2].converged = false;
-    st.bearings[2].eps = f64::NAN;
+    st.bearings[2].eccentricity = f64::NAN;
     db.set_state(0, 0, st).unwrap();
 
     let l = db.lambda_rms(1000, 1).unwrap();

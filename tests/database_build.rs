@@ -2,9 +2,7 @@
 //! The database builder (`rotorlab::database::build`): a tiny built grid against direct
 //! coupled solves, sharded builds against the full build, unconverged points and recovery.
 
-use rotorlab::database::build::{
-    build_database, model_fingerprint, solve_column, state_record, BuildOptions,
-};
+use rotorlab::database::build::{build_database, model_fingerprint, solve_column, BuildOptions};
 use rotorlab::database::{merge, Database, DbError, Shard, StateRecord};
 use rotorlab::equilibrium::{
     EquilibriumState, HydrodynamicFilms, NewtonOptions, PointOptions, Relaxation, Rig,
@@ -110,7 +108,7 @@ fn tiny_grid_reproduces_the_continuation_bit_for_bit() {
                 .unwrap();
             assert_eq!(
                 db.state(i, j).unwrap(),
-                &state_record(&s),
+                &StateRecord::from(&s),
                 "cell ({i}, {j})"
             );
             prev = Some(s);
@@ -135,7 +133,7 @@ fn tiny_grid_matches_cold_direct_solves_at_its_nodes() {
             let cold = rig()
                 .solve(&mut films, load, speed, None, &popts())
                 .unwrap();
-            let rec = state_record(&cold);
+            let rec = StateRecord::from(&cold);
             let stored = db.state(i, j).unwrap();
             assert!(stored.converged && stored.residual < 1e-5);
             let d = max_rel_diff(stored, &rec);
@@ -197,7 +195,7 @@ fn failed_points_become_unconverged_records() {
     assert!(col[0].converged && col[1].converged);
     assert!(!col[2].converged);
     assert!(col[2].bearings.iter().all(|b| !b.converged));
-    assert!(col[2].bearings[0].eps.is_nan());
+    assert!(col[2].bearings[0].eccentricity.is_nan());
     // The direct solve fails too, cold and warm.
     let mut films = films(1000.0);
     assert!(rig()
@@ -222,7 +220,7 @@ fn failed_points_become_unconverged_records() {
     let t = db.lookup_table().unwrap();
     let at = t.lookup(400.0, 1000.0).unwrap();
     assert!(!at.all_converged());
-    assert!(at.bearings.iter().all(|b| b.eps.is_finite()));
+    assert!(at.bearings.iter().all(|b| b.eccentricity.is_finite()));
     // Setting the failed record again is accepted (NaN allowed in unconverged records).
     db.set_state(2, 0, col[2].clone()).unwrap();
 }
@@ -278,8 +276,8 @@ fn failed_points_are_recovered_from_the_converged_neighbour_above() {
         .unwrap();
     let col = solve_column(rig(), &[-24.0, -22.0], 1000.0, &opts);
     assert!(col[0].converged && col[1].converged);
-    assert_eq!(col[1], state_record(&above));
-    assert_eq!(col[0], state_record(&warm));
+    assert_eq!(col[1], StateRecord::from(&above));
+    assert_eq!(col[0], StateRecord::from(&warm));
 }
 
 #[test]

@@ -141,7 +141,7 @@ z = 0.35
         let d = &state.deflection[b.node];
         let single = films
             .solver(i)
-            .equilibrium([0.0, r], d.s_x, d.s_y, speed * std::f64::consts::TAU / 60.0)
+            .equilibrium([0.0, r], d.s_x, d.s_y, rotorlab::units::rpm_to_rad_s(speed))
             .unwrap();
         let e = single.state.eccentricity();
         assert!(

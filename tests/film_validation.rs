@@ -9,7 +9,7 @@ use rotorlab::film::{
 };
 use std::f64::consts::{PI, TAU};
 
-const RPM3000: f64 = 3000.0 * TAU / 60.0;
+const RPM3000: f64 = rotorlab::units::rpm_to_rad_s(3000.0);
 
 /// max |a − b| / max |b| over the entries of two 2 × 2 matrices.
 fn rel_matrix(a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]) -> f64 {

@@ -485,7 +485,7 @@ fn reduced_modal_analysis_matches_the_full_solve_on_candidate_d() {
     // tested against the full solve on the default rig in tests/dynamics.rs.
     let text = std::fs::read_to_string("rigs/candidate-d.toml").unwrap();
     let asm = Assembly::new(&RotorModel::from_toml_str(&text).unwrap()).unwrap();
-    let speed = 3000.0 * std::f64::consts::PI / 30.0;
+    let speed = rotorlab::units::rpm_to_rad_s(3000.0);
     // Light and heavy support damping (N s/m); basis sizes 30 and 20 with their
     // tolerances on |Δλ|/|λ|, |Δζ| and 1 − cMAC (about 5× the measured worst case on
     // candidate D: |Δλ|/|λ| 7.4e-6 / 3.0e-5, |Δζ| 4.9e-7 / 1.2e-6, 1 − cMAC 1.05e-4 for both

@@ -361,14 +361,16 @@ fn live_session_js_api_and_errors() {
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen_test]
 fn charts_decode_the_database_and_reject_corrupt_files() {
-    use rotorlab::database::{Database, DatabaseMeta};
+    use rotorlab::database::{Database, DatabaseMeta, StateRecord};
     let mut s = web::LiveSession::create("half-sommerfeld", 36, 9).unwrap();
     let names = s.rig().system.names.clone();
     let mut db = Database::new(DatabaseMeta::new(7, names), vec![0.0, 30.0], vec![3000.0]).unwrap();
-    let a = s.solve_point(0.0, 3000.0).unwrap();
+    s.solve_point(0.0, 3000.0).unwrap();
+    db.set_state(0, 0, StateRecord::from(s.last_state().unwrap()))
+        .unwrap();
     let b = s.solve_point(30.0, 3000.0).unwrap();
-    db.set_state(0, 0, a.to_record(1.5)).unwrap();
-    db.set_state(1, 0, b.to_record(1.5)).unwrap();
+    db.set_state(1, 0, StateRecord::from(s.last_state().unwrap()))
+        .unwrap();
     let bytes = db.to_bytes();
     let mut charts = web::Charts::new();
     assert!(!charts.has_database());

@@ -4,7 +4,6 @@
 use clap::Args;
 use rotorlab::film::{Bearing, Cavitation, FilmSolver, Grid, JournalState};
 use serde::Serialize;
-use std::f64::consts::TAU;
 
 /// Arguments of `rotorlab bearing`.
 #[derive(Args, Debug)]
@@ -112,8 +111,7 @@ fn compute(args: &BearingArgs) -> Result<Output, String> {
             .ok_or_else(|| format!("--grid {text}: expected NTHETAxNZ, e.g. 72x15"))?,
         None => Grid::default(),
     };
-    let cavitation = Cavitation::parse(&args.cavitation)
-        .ok_or_else(|| format!("unknown cavitation model {}", args.cavitation))?;
+    let cavitation: Cavitation = args.cavitation.parse().map_err(|e| format!("{e}"))?;
     let mut bearing = Bearing::new(
         args.diameter_m,
         args.length_m,
@@ -139,7 +137,7 @@ fn compute(args: &BearingArgs) -> Result<Output, String> {
             args.tilt_deg
         ));
     }
-    let omega = args.speed_rpm * TAU / 60.0;
+    let omega = rotorlab::units::rpm_to_rad_s(args.speed_rpm);
     let mut solver = FilmSolver::new(&bearing).map_err(|e| e.to_string())?;
     let gamma = args.tilt_deg.to_radians();
     let alpha = args.tilt_azimuth_deg.to_radians();

@@ -12,12 +12,13 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use rotorlab::database::build::{
-    empty_database, linspace, solve_column_with_progress, store_column, BuildOptions,
+    empty_database, solve_column_with_progress, store_column, BuildOptions,
 };
 use rotorlab::database::{Shard, StateRecord};
 use rotorlab::equilibrium::Rig;
 use rotorlab::film::Grid;
 use rotorlab::rotor::RotorModel;
+use rotorlab::units::linspace;
 
 use super::db::write_database;
 

@@ -137,8 +137,8 @@ fn info(path: &Path, args: &DbInfoArgs) -> Result<DbInfo, String> {
         .map(|(b, name)| BearingInfo {
             name: name.clone(),
             valid_entries: db.valid_entries(b),
-            max_gamma_deg: max_over(b, &|r| r.gamma.to_degrees()),
-            max_eps: max_over(b, &|r| r.eps),
+            max_gamma_deg: max_over(b, &|r| r.inclination_rad.to_degrees()),
+            max_eps: max_over(b, &|r| r.eccentricity),
         })
         .collect();
     let (lambda_rms, lambda_rms_error) = match db.lambda_rms(args.bootstrap, args.seed) {

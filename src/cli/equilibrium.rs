@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use rotorlab::equilibrium::{NewtonOptions, PointOptions, Relaxation, Rig, DEFAULT_LAMBDA};
+use rotorlab::equilibrium::{
+    BearingState, NewtonOptions, NodeDeflection, PointOptions, Relaxation, Rig, DEFAULT_LAMBDA,
+};
 use rotorlab::film::Grid;
 use rotorlab::rotor::RotorModel;
 
@@ -58,6 +60,28 @@ struct BearingOut {
     c: [[f64; 2]; 2],
 }
 
+/// The JSON form of a [`BearingState`]: its names, angles in degrees.
+impl From<&BearingState> for BearingOut {
+    fn from(b: &BearingState) -> Self {
+        BearingOut {
+            name: b.name.clone(),
+            z_m: b.z_m,
+            eccentricity: b.eccentricity,
+            attitude_deg: b.attitude_rad.to_degrees(),
+            inclination_deg: b.inclination_rad.to_degrees(),
+            inclination_azimuth_deg: b.inclination_azimuth_rad.to_degrees(),
+            q_r: b.q_r,
+            m_r: b.m_r,
+            force_n: b.force_n,
+            moment_nm: b.moment_nm,
+            pressure_max_pa: b.pressure_max_pa,
+            film_min_m: b.film_min_m,
+            k: b.k,
+            c: b.c,
+        }
+    }
+}
+
 #[derive(Serialize)]
 struct DeflectionOut {
     z_m: f64,
@@ -65,6 +89,18 @@ struct DeflectionOut {
     y_m: f64,
     slope_x: f64,
     slope_y: f64,
+}
+
+impl From<&NodeDeflection> for DeflectionOut {
+    fn from(d: &NodeDeflection) -> Self {
+        DeflectionOut {
+            z_m: d.z_m,
+            x_m: d.x_m,
+            y_m: d.y_m,
+            slope_x: d.s_x,
+            slope_y: d.s_y,
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -145,37 +181,8 @@ pub fn run(args: &EquilibriumArgs) -> i32 {
         residual_rel: state.residual_rel,
         residual_abs: state.residual_abs,
         balance: state.balance,
-        bearings: state
-            .bearings
-            .iter()
-            .map(|b| BearingOut {
-                name: b.name.clone(),
-                z_m: b.z_m,
-                eccentricity: b.eccentricity,
-                attitude_deg: b.attitude_rad.to_degrees(),
-                inclination_deg: b.inclination_rad.to_degrees(),
-                inclination_azimuth_deg: b.inclination_azimuth_rad.to_degrees(),
-                q_r: b.q_r,
-                m_r: b.m_r,
-                force_n: b.force_n,
-                moment_nm: b.moment_nm,
-                pressure_max_pa: b.pressure_max_pa,
-                film_min_m: b.film_min_m,
-                k: b.k,
-                c: b.c,
-            })
-            .collect(),
-        deflection: state
-            .deflection
-            .iter()
-            .map(|d| DeflectionOut {
-                z_m: d.z_m,
-                x_m: d.x_m,
-                y_m: d.y_m,
-                slope_x: d.s_x,
-                slope_y: d.s_y,
-            })
-            .collect(),
+        bearings: state.bearings.iter().map(BearingOut::from).collect(),
+        deflection: state.deflection.iter().map(DeflectionOut::from).collect(),
     };
     if args.json {
         match serde_json::to_string_pretty(&out) {

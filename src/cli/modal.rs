@@ -112,7 +112,7 @@ fn run_inner(args: &ModalArgs) -> Result<(), String> {
         Some(0) => return Err("--reduced needs at least 1 basis mode".into()),
         Some(n) => ModalMethod::Reduced { n_basis: n },
     };
-    let speed = args.speed_rpm * std::f64::consts::PI / 30.0;
+    let speed = rotorlab::units::rpm_to_rad_s(args.speed_rpm);
     let result = modal_analysis(&asm, speed, &extra, method).map_err(|e| e.to_string())?;
     let mut modes: Vec<ModeOut> = result
         .modes

@@ -19,8 +19,8 @@ use std::borrow::Cow;
 
 use super::{BearingRecord, Database, DatabaseMeta, DbError, Shard, StateRecord};
 use crate::equilibrium::{
-    EquilibriumError, EquilibriumState, HydrodynamicFilms, NewtonOptions, PointOptions, Relaxation,
-    Rig,
+    BearingState, EquilibriumError, EquilibriumState, HydrodynamicFilms, NewtonOptions,
+    PointOptions, Relaxation, Rig,
 };
 use crate::film::{CoefficientMethod, Grid};
 use crate::rotor::RotorModel;
@@ -146,37 +146,39 @@ pub fn empty_database(
     Database::new_shard(meta, loads.to_vec(), speeds.to_vec(), shard)
 }
 
-/// The database record of a converged coupled equilibrium. A bearing with any non-finite
-/// output is flagged unconverged (values kept); a non-finite residual makes the whole state
-/// unconverged.
-pub fn state_record(state: &EquilibriumState) -> StateRecord {
-    let bearings: Vec<BearingRecord> = state
-        .bearings
-        .iter()
-        .map(|b| {
-            let mut r = BearingRecord {
-                k: b.k,
-                c: b.c,
-                eps: b.eccentricity,
-                phi: b.attitude_rad,
-                gamma: b.inclination_rad,
-                alpha: b.inclination_azimuth_rad,
-                q_r: b.q_r,
-                m_r: b.m_r,
-                p_max: b.pressure_max_pa,
-                h_min: b.film_min_m,
-                converged: true,
-            };
-            r.converged = r.values().iter().all(|v| v.is_finite());
-            r
-        })
-        .collect();
-    let converged = state.converged && state.residual_rel.is_finite();
-    StateRecord {
-        converged,
-        iterations: u32::try_from(state.iterations).unwrap_or(u32::MAX),
-        residual: state.residual_rel,
-        bearings,
+/// The database record of one journal of a converged coupled equilibrium (same names, the
+/// one conversion). A bearing with any non-finite output is flagged unconverged (values kept).
+impl From<&BearingState> for BearingRecord {
+    fn from(b: &BearingState) -> Self {
+        let mut r = BearingRecord {
+            k: b.k,
+            c: b.c,
+            eccentricity: b.eccentricity,
+            attitude_rad: b.attitude_rad,
+            inclination_rad: b.inclination_rad,
+            inclination_azimuth_rad: b.inclination_azimuth_rad,
+            q_r: b.q_r,
+            m_r: b.m_r,
+            pressure_max_pa: b.pressure_max_pa,
+            film_min_m: b.film_min_m,
+            converged: true,
+        };
+        r.converged = r.values().iter().all(|v| v.is_finite());
+        r
+    }
+}
+
+/// The database record of a converged coupled equilibrium (M_r at the λ it was solved with).
+/// A bearing with any non-finite output is flagged unconverged (values kept); a non-finite
+/// residual makes the whole state unconverged.
+impl From<&EquilibriumState> for StateRecord {
+    fn from(state: &EquilibriumState) -> Self {
+        StateRecord {
+            converged: state.converged && state.residual_rel.is_finite(),
+            iterations: u32::try_from(state.iterations).unwrap_or(u32::MAX),
+            residual: state.residual_rel,
+            bearings: state.bearings.iter().map(BearingRecord::from).collect(),
+        }
     }
 }
 
@@ -251,7 +253,7 @@ pub fn solve_column_with_progress(
      -> Result<EquilibriumState, EquilibriumError> {
         rig.solve(films, loads[k], speed_rpm, warm, p)
             .and_then(|s| {
-                if state_record(&s).converged {
+                if StateRecord::from(&s).converged {
                     Ok(s)
                 } else {
                     Err(EquilibriumError::Model("non-finite residual".into()))
@@ -313,7 +315,7 @@ pub fn solve_column_with_progress(
         .iter()
         .zip(&last_error)
         .map(|(s, e)| match s {
-            Some(s) => state_record(s),
+            Some(s) => StateRecord::from(s),
             None => failed_record(n_bearings, e.as_ref()),
         })
         .collect()
@@ -354,36 +356,9 @@ pub fn store_column(
     Ok(())
 }
 
-/// `n` evenly spaced values from `start` to `stop` inclusive (the last exactly `stop`); the
-/// axis syntax `start:stop:n` of `rotorlab build-db`.
-pub fn linspace(start: f64, stop: f64, n: usize) -> Vec<f64> {
-    match n {
-        0 => Vec::new(),
-        1 => vec![start],
-        _ => (0..n)
-            .map(|i| {
-                if i == n - 1 {
-                    stop
-                } else {
-                    start + (stop - start) * i as f64 / (n - 1) as f64
-                }
-            })
-            .collect(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn linspace_hits_both_ends() {
-        assert_eq!(linspace(0.0, 30.0, 31)[7], 7.0);
-        let s = linspace(1000.0, 8000.0, 71);
-        assert_eq!((s[0], s[70], s[35]), (1000.0, 8000.0, 4500.0));
-        assert_eq!(linspace(2.0, 5.0, 1), vec![2.0]);
-        assert!(linspace(2.0, 5.0, 0).is_empty());
-    }
 
     #[test]
     fn fingerprint_ignores_file_formatting() {

@@ -430,6 +430,37 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
     validate_axis(Axis::Load, &loads)?;
     validate_axis(Axis::Speed, &speeds)?;
 
+    let table = read_field_table(&mut r, n_fields)?;
+    let pad_start = r.pos;
+    let pad = r.take((align8(pad_start) - pad_start) as u64, "padding")?;
+    if pad.iter().any(|&b| b != 0) {
+        return Err(DbError::Malformed {
+            offset: pad_start as u64,
+            what: "non-zero padding before the payload".into(),
+        });
+    }
+    let payload = r.take(payload_len, "payload")?;
+    if r.pos != body.len() {
+        return Err(DbError::Malformed {
+            offset: r.pos as u64,
+            what: format!(
+                "{} unaccounted bytes between payload and checksum",
+                body.len() - r.pos
+            ),
+        });
+    }
+
+    let located = locate_required_fields(&table, n_records, n_bearings, payload.len())?;
+    let states = decode_states(payload, &located, n_records as usize, n_bearings as usize)?;
+    let db = Database::from_parts(meta, loads, speeds, shard, states);
+    for (i, j, state) in db.cells() {
+        check_finite(state, i, j)?;
+    }
+    Ok(db)
+}
+
+/// The field table: `n_fields` entries (name, unit, type, scope, offset, stride).
+fn read_field_table(r: &mut Reader, n_fields: u32) -> Result<Vec<FieldDesc>, DbError> {
     let mut table = Vec::new();
     for k in 0..n_fields {
         let what = format!("field table entry {k}");
@@ -461,25 +492,17 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             stride,
         });
     }
-    let pad_start = r.pos;
-    let pad = r.take((align8(pad_start) - pad_start) as u64, "padding")?;
-    if pad.iter().any(|&b| b != 0) {
-        return Err(DbError::Malformed {
-            offset: pad_start as u64,
-            what: "non-zero padding before the payload".into(),
-        });
-    }
-    let payload = r.take(payload_len, "payload")?;
-    if r.pos != body.len() {
-        return Err(DbError::Malformed {
-            offset: r.pos as u64,
-            what: format!(
-                "{} unaccounted bytes between payload and checksum",
-                body.len() - r.pos
-            ),
-        });
-    }
+    Ok(table)
+}
 
+/// Where each of [`required_fields`] is in a payload of `payload_len` bytes, checked against
+/// the table (type, scope, unit, stride, extent).
+fn locate_required_fields(
+    table: &[FieldDesc],
+    n_records: u32,
+    n_bearings: u32,
+    payload_len: usize,
+) -> Result<Vec<Located>, DbError> {
     // Resolve the required fields against the table.
     let n_entries = u64::from(n_records) * u64::from(n_bearings);
     let mut located = Vec::new();
@@ -513,7 +536,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             .and_then(|x| x.checked_add(f.offset))
             .and_then(|x| x.checked_add(dtype.size()));
         match end {
-            Some(end) if end <= payload.len() as u64 => {}
+            Some(end) if end <= payload_len as u64 => {}
             _ => return Err(bad("elements extend beyond the payload".into())),
         }
         located.push(Located {
@@ -521,7 +544,16 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             stride: f.stride as usize,
         });
     }
+    Ok(located)
+}
 
+/// The `n_records` state records of `nb` bearings each from the located fields.
+fn decode_states(
+    payload: &[u8],
+    located: &[Located],
+    n_records: usize,
+    nb: usize,
+) -> Result<Vec<StateRecord>, DbError> {
     let at = |f: usize, e: usize, size: usize| {
         let o = located[f].offset + e * located[f].stride;
         &payload[o..o + size]
@@ -545,9 +577,8 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
         }
     };
 
-    let nb = n_bearings as usize;
-    let mut states = Vec::with_capacity(n_records as usize);
-    for s in 0..n_records as usize {
+    let mut states = Vec::with_capacity(n_records);
+    for s in 0..n_records {
         let mut bearings = Vec::with_capacity(nb);
         for b in 0..nb {
             let e = s * nb + b;
@@ -565,11 +596,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             bearings,
         });
     }
-    let db = Database::from_parts(meta, loads, speeds, shard, states);
-    for (i, j, state) in db.cells() {
-        check_finite(state, i, j)?;
-    }
-    Ok(db)
+    Ok(states)
 }
 
 #[cfg(test)]

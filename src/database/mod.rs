@@ -89,21 +89,21 @@ pub struct BearingRecord {
     /// Damping C_ij = −∂F_i/∂ẋ_j, row-major, N·s/m (eq. 16).
     pub c: [[f64; 2]; 2],
     /// Eccentricity ratio ε = e/C (eq. 5).
-    pub eps: f64,
+    pub eccentricity: f64,
     /// Attitude angle φ = atan2(η, ξ), rad (eq. 5).
-    pub phi: f64,
+    pub attitude_rad: f64,
     /// Inclination angle γ, rad (eq. 5).
-    pub gamma: f64,
+    pub inclination_rad: f64,
     /// Inclination azimuth α, rad (eq. 5).
-    pub alpha: f64,
+    pub inclination_azimuth_rad: f64,
     /// Dimensionless inclination term q_r = (L_b / 2C) tan γ (eq. 6).
     pub q_r: f64,
     /// Flexible-deformation index M_r = √(ε² + (λ q_r)²) at the database's λ (eq. 6).
     pub m_r: f64,
     /// Peak film pressure, Pa.
-    pub p_max: f64,
+    pub pressure_max_pa: f64,
     /// Minimum film thickness (tilted edges included), m.
-    pub h_min: f64,
+    pub film_min_m: f64,
     /// Whether this bearing's entry is valid (equilibrium and coefficient extraction succeeded).
     /// Only meaningful in a converged state; see [`StateRecord::is_valid`].
     pub converged: bool,
@@ -119,8 +119,22 @@ impl BearingRecord {
     pub fn values(&self) -> [f64; N_BEARING_SCALARS] {
         let (k, c) = (&self.k, &self.c);
         [
-            k[0][0], k[0][1], k[1][0], k[1][1], c[0][0], c[0][1], c[1][0], c[1][1], self.eps,
-            self.phi, self.gamma, self.alpha, self.q_r, self.m_r, self.p_max, self.h_min,
+            k[0][0],
+            k[0][1],
+            k[1][0],
+            k[1][1],
+            c[0][0],
+            c[0][1],
+            c[1][0],
+            c[1][1],
+            self.eccentricity,
+            self.attitude_rad,
+            self.inclination_rad,
+            self.inclination_azimuth_rad,
+            self.q_r,
+            self.m_r,
+            self.pressure_max_pa,
+            self.film_min_m,
         ]
     }
 
@@ -129,14 +143,14 @@ impl BearingRecord {
         BearingRecord {
             k: [[v[0], v[1]], [v[2], v[3]]],
             c: [[v[4], v[5]], [v[6], v[7]]],
-            eps: v[8],
-            phi: v[9],
-            gamma: v[10],
-            alpha: v[11],
+            eccentricity: v[8],
+            attitude_rad: v[9],
+            inclination_rad: v[10],
+            inclination_azimuth_rad: v[11],
             q_r: v[12],
             m_r: v[13],
-            p_max: v[14],
-            h_min: v[15],
+            pressure_max_pa: v[14],
+            film_min_m: v[15],
             converged,
         }
     }
@@ -505,7 +519,7 @@ impl Database {
                 let mut c = ClusterSums::default();
                 for (b, r) in s.bearings.iter().enumerate() {
                     if s.is_valid(b) {
-                        c.sum_eps2 += r.eps * r.eps;
+                        c.sum_eps2 += r.eccentricity * r.eccentricity;
                         c.sum_qr2 += r.q_r * r.q_r;
                         c.n_pairs += 1;
                     }
@@ -683,6 +697,6 @@ mod tests {
         assert_eq!(r.k[0][1], 1.5);
         assert_eq!(r.k_matrix()[(0, 1)], 1.5);
         assert_eq!(r.c_matrix()[(1, 0)], 6.5);
-        assert_eq!(r.h_min, 15.5);
+        assert_eq!(r.film_min_m, 15.5);
     }
 }

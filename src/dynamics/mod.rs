@@ -46,10 +46,7 @@ use crate::database::DbError;
 use crate::equilibrium::EquilibriumError;
 use crate::rotor::RotorError;
 
-/// rpm → rad/s.
-pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::TAU / 60.0
-}
+pub use crate::units::rpm_to_rad_s;
 
 /// Errors of the dynamic analyses.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -120,22 +120,5 @@ impl Session {
 
 /// `n` equally spaced values from `a` to `b` inclusive (n = 1: just `a`).
 pub fn linspace(a: f64, b: f64, n: usize) -> Result<Vec<f64>, DynamicsError> {
-    if !(a.is_finite() && b.is_finite()) || n == 0 || (n > 1 && b <= a) {
-        return Err(invalid(
-            "range",
-            format!("{a}:{b}:{n} needs finite ends, max > min and n ≥ 1"),
-        ));
-    }
-    if n == 1 {
-        return Ok(vec![a]);
-    }
-    Ok((0..n)
-        .map(|i| {
-            if i + 1 == n {
-                b
-            } else {
-                a + (b - a) * i as f64 / (n - 1) as f64
-            }
-        })
-        .collect())
+    crate::units::checked_linspace(a, b, n).map_err(|e| invalid("range", e.to_string()))
 }

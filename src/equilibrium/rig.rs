@@ -9,8 +9,9 @@ use super::films::HydrodynamicFilms;
 use super::newton::{IterationRecord, NewtonOptions};
 use super::system::{CoupledSystem, ShaftData};
 use super::EquilibriumError;
-use crate::film::{Bearing, Cavitation, Grid, Groove, JournalState};
+use crate::film::{Bearing, Grid, JournalState};
 use crate::rotor::{self, Assembly, Dof, RotorModel};
+use crate::units::rpm_to_rad_s;
 
 /// The weighting λ of M_r used unless told otherwise (eq. 6, the paper's 1.5).
 pub const DEFAULT_LAMBDA: f64 = 1.5;
@@ -54,16 +55,8 @@ pub struct Rig {
 pub fn film_bearing(j: &rotor::JournalBearing, grid: Grid) -> Result<Bearing, EquilibriumError> {
     let mut b = Bearing::new(j.diameter, j.length, j.clearance, j.viscosity)?
         .with_grid(grid)
-        .with_cavitation(match j.cavitation {
-            rotor::Cavitation::HalfSommerfeld => Cavitation::HalfSommerfeld,
-            rotor::Cavitation::Reynolds => Cavitation::Reynolds,
-        });
-    for g in &j.grooves {
-        b.grooves.push(Groove {
-            centre_rad: g.centre_deg.to_radians(),
-            width_rad: g.width_deg.to_radians(),
-        });
-    }
+        .with_cavitation(j.cavitation);
+    b.grooves.clone_from(&j.grooves);
     b.validate()?;
     Ok(b)
 }
@@ -262,11 +255,6 @@ impl Rig {
             balance,
         })
     }
-}
-
-/// rpm → rad/s.
-pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::TAU / 60.0
 }
 
 /// One journal at a converged state.

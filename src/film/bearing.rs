@@ -20,12 +20,33 @@ pub enum Cavitation {
 }
 
 impl Cavitation {
-    /// Parses `half-sommerfeld` or `reynolds` (the CLI spelling).
-    pub fn parse(name: &str) -> Option<Self> {
+    /// The names of the models, as model files, the CLI, the page and serde spell them.
+    pub const NAMES: [&'static str; 2] = ["half-sommerfeld", "reynolds"];
+
+    /// The name of the model (one of [`Cavitation::NAMES`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::HalfSommerfeld => Self::NAMES[0],
+            Self::Reynolds => Self::NAMES[1],
+        }
+    }
+}
+
+/// A cavitation model name that is not one of [`Cavitation::NAMES`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown cavitation model \"{0}\" (expected \"half-sommerfeld\" or \"reynolds\")")]
+pub struct UnknownCavitation(pub String);
+
+impl std::str::FromStr for Cavitation {
+    type Err = UnknownCavitation;
+
+    /// Parses `half-sommerfeld` or `reynolds` — the one parser of the names (model files,
+    /// CLI, page).
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
         match name {
-            "half-sommerfeld" => Some(Self::HalfSommerfeld),
-            "reynolds" => Some(Self::Reynolds),
-            _ => None,
+            "half-sommerfeld" => Ok(Self::HalfSommerfeld),
+            "reynolds" => Ok(Self::Reynolds),
+            _ => Err(UnknownCavitation(name.to_string())),
         }
     }
 }
@@ -267,7 +288,13 @@ mod tests {
             .unwrap()
             .with_groove(0.0, 0.0);
         assert!(grooved.validate().is_err());
-        assert_eq!(Cavitation::parse("reynolds"), Some(Cavitation::Reynolds));
-        assert_eq!(Cavitation::parse("gumbel"), None);
+        assert_eq!("reynolds".parse(), Ok(Cavitation::Reynolds));
+        assert_eq!(
+            "gumbel".parse::<Cavitation>(),
+            Err(UnknownCavitation("gumbel".into()))
+        );
+        for name in Cavitation::NAMES {
+            assert_eq!(name.parse::<Cavitation>().unwrap().name(), name);
+        }
     }
 }

@@ -514,7 +514,7 @@ mod tests {
         // is the zero-step limit of the centred differences, so it must agree to that too.
         // Measured worst case (half-Sommerfeld, with and without a groove): 3.0e-4 at
         // ε = 0.05, where the cavitation boundary cuts most cells; ≤ 1e-6 for ε ≥ 0.4.
-        let omega = 3000.0 * std::f64::consts::TAU / 60.0;
+        let omega = crate::units::rpm_to_rad_s(3000.0);
         let table1 = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
         let grooved = table1
             .clone()

@@ -9,7 +9,7 @@
 //! use rotorlab::film::{Bearing, FilmSolver, JournalState};
 //! let bearing = Bearing::new(0.06, 0.066, 30e-6, 9e-3).unwrap();
 //! let mut solver = FilmSolver::new(&bearing).unwrap();
-//! let omega = 3000.0 * std::f64::consts::TAU / 60.0;
+//! let omega = rotorlab::units::rpm_to_rad_s(3000.0);
 //! let state = JournalState::from_polar(0.6, 1.0, 0.0, 0.0);
 //! let sol = solver.solve(&state, omega).unwrap();
 //! assert!(sol.load_capacity_n > 0.0);
@@ -26,7 +26,7 @@ pub mod reynolds;
 pub mod single;
 
 pub use banded::use_portable_kernels;
-pub use bearing::{Bearing, Cavitation, Grid, Groove};
+pub use bearing::{Bearing, Cavitation, Grid, Groove, UnknownCavitation};
 pub(crate) use coefficients::TangentParts;
 pub use coefficients::{CoefficientMethod, CoefficientOptions, DynamicCoefficients, FilmJacobian};
 pub use error::FilmError;

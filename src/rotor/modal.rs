@@ -197,7 +197,7 @@ fn make_mode(
         (0.0, 0.0, Some(0.0))
     } else if lambda.im > 0.0 {
         (
-            lambda.im / (2.0 * std::f64::consts::PI),
+            crate::units::rad_s_to_hz(lambda.im),
             -lambda.re / lambda.norm(),
             Some(-2.0 * std::f64::consts::PI * lambda.re / lambda.im),
         )
@@ -210,7 +210,7 @@ fn make_mode(
         natural_frequency_hz: if rigid {
             0.0
         } else {
-            lambda.norm() / (2.0 * std::f64::consts::PI)
+            crate::units::rad_s_to_hz(lambda.norm())
         },
         damping_ratio,
         log_dec,

@@ -26,6 +26,7 @@ use serde::Serialize;
 use crate::database::{Database, DbError, LambdaRms};
 use crate::equilibrium::{EquilibriumError, PointOptions, Rig};
 use crate::film::FilmError;
+use crate::units::linspace;
 
 pub use critical::{first_synchronous_critical, FirstCritical};
 pub use film_states::{find_m_r, FilmCase};
@@ -92,12 +93,6 @@ pub struct StudyOptions {
     pub modal_loads_n: Vec<f64>,
     /// Speeds of every Campbell sweep of the modal part, rpm.
     pub modal_speeds_rpm: Vec<f64>,
-}
-
-fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|i| a + (b - a) * i as f64 / (n - 1).max(1) as f64)
-        .collect()
 }
 
 impl StudyOptions {
@@ -245,7 +240,7 @@ pub fn summarize_database(
     for (_, _, s) in db.cells() {
         for (b, r) in s.bearings.iter().enumerate() {
             if s.is_valid(b) {
-                max_gamma = max_gamma.max(r.gamma);
+                max_gamma = max_gamma.max(r.inclination_rad);
             }
         }
     }

@@ -1205,7 +1205,7 @@ fn markdown(s: &Study, info: &RunInfo) -> String {
         .and_then(|b| {
             let last = s.coefficients.loads_n.len().checked_sub(1)?;
             Some((
-                s.coefficients.at(last, b)?.eps,
+                s.coefficients.at(last, b)?.eccentricity,
                 s.coefficients.loads_n[last],
             ))
         })

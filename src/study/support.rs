@@ -83,7 +83,7 @@ pub fn trace_c(r: &BearingRecord) -> f64 {
 /// fixed speed the percentage change of a non-dimensional trace equals that of the
 /// dimensional one.
 pub fn reference_force(b: &Bearing, speed_rpm: f64) -> f64 {
-    let omega = speed_rpm * std::f64::consts::TAU / 60.0;
+    let omega = crate::units::rpm_to_rad_s(speed_rpm);
     let r = b.radius_m();
     let rc = r / b.clearance_m;
     b.viscosity_pa_s * omega * r * b.length_m * rc * rc
@@ -96,7 +96,7 @@ pub fn dimensionless(
     speed_rpm: f64,
 ) -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
     let f0 = reference_force(b, speed_rpm);
-    let omega = speed_rpm * std::f64::consts::TAU / 60.0;
+    let omega = crate::units::rpm_to_rad_s(speed_rpm);
     let c = b.clearance_m;
     let mut kk = [[0.0; 2]; 2];
     let mut cc = [[0.0; 2]; 2];

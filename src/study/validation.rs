@@ -26,7 +26,7 @@ pub struct ValidationRow {
     pub recomputed: bool,
 }
 
-const RPM3000: f64 = 3000.0 * std::f64::consts::TAU / 60.0;
+const RPM3000: f64 = crate::units::rpm_to_rad_s(3000.0);
 
 fn max_rel(a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]) -> f64 {
     let scale = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));

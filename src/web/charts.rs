@@ -286,7 +286,7 @@ impl Board {
         if b.pressure_pa.len() != nt * nz {
             return None;
         }
-        let (scale, unit) = pressure_unit(b.p_max_pa);
+        let (scale, unit) = pressure_unit(b.pressure_max_pa);
         let theta_deg: Vec<f64> = (0..=nt).map(|i| 360.0 * i as f64 / nt as f64).collect();
         let z: Vec<f64> = (0..nz)
             .map(|j| (-0.5 + j as f64 / (nz - 1) as f64) * b.length_m * 1e3)
@@ -297,7 +297,7 @@ impl Board {
                 values.push(b.pressure_pa[(i % nt) * nz + j] * scale);
             }
         }
-        let h_um = b.h_min_m * 1e6;
+        let h_um = b.film_min_m * 1e6;
         Some(PressureMapData {
             title: format!("{} pressure field p(θ, z)", b.name),
             theta_deg,
@@ -309,8 +309,8 @@ impl Board {
             value_unit: unit.into(),
             p_max: None,
             h_min: Some(FieldMarker {
-                theta_deg: b.h_min_at[0],
-                z: b.h_min_at[1] * b.length_m * 1e3,
+                theta_deg: b.film_min_at[0],
+                z: b.film_min_at[1] * b.length_m * 1e3,
                 value: h_um,
                 label: format!("h_min = {} µm", fmt3(h_um)),
             }),
@@ -336,15 +336,15 @@ impl Board {
                     .collect(),
             })
             .collect();
-        let h_um = b.h_min_m * 1e6;
+        let h_um = b.film_min_m * 1e6;
         Some(FilmThicknessData {
             title: format!("{} film thickness h(θ)", b.name),
             theta_deg,
             h_label: "h (µm)".into(),
             stations,
             h_min: Some(FieldMarker {
-                theta_deg: b.h_min_at[0],
-                z: b.h_min_at[1],
+                theta_deg: b.film_min_at[0],
+                z: b.film_min_at[1],
                 value: h_um,
                 label: format!("h_min = {} µm", fmt3(h_um)),
             }),
@@ -442,7 +442,7 @@ impl Board {
     pub fn mr_chart(&self) -> LineChartData {
         let lambda = self.lambda;
         let (series, markers) = self.per_bearing(
-            |r| flexible_deformation_index(r.eps, r.q_r, lambda),
+            |r| flexible_deformation_index(r.eccentricity, r.q_r, lambda),
             |lb| lb.m_r(lambda),
         );
         LineChartData {
@@ -617,7 +617,7 @@ impl Board {
             label,
             value,
         };
-        let (scale, unit) = pressure_unit(b.p_max_pa);
+        let (scale, unit) = pressure_unit(b.pressure_max_pa);
         let mut out = vec![
             r("load", "end load F".into(), format!("{} N", fmt3(l.load_n))),
             r(
@@ -668,12 +668,12 @@ impl Board {
             r(
                 "p_max",
                 format!("{} p_max", b.name),
-                format!("{} {unit}", fmt3(b.p_max_pa * scale)),
+                format!("{} {unit}", fmt3(b.pressure_max_pa * scale)),
             ),
             r(
                 "h_min",
                 format!("{} h_min", b.name),
-                format!("{} µm", fmt3(b.h_min_m * 1e6)),
+                format!("{} µm", fmt3(b.film_min_m * 1e6)),
             ),
         ];
         for (a, d) in self.ratio_pairs() {

@@ -9,10 +9,10 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 use crate::equilibrium::{
-    EquilibriumError, EquilibriumState, HydrodynamicFilms, PointOptions, Rig,
+    BearingState, EquilibriumError, EquilibriumState, HydrodynamicFilms, PointOptions, Rig,
 };
-use crate::film::Grid;
-use crate::rotor::{self, RotorModel, SupportKind};
+use crate::film::{Bearing, Cavitation, Grid, JournalState};
+use crate::rotor::{RotorModel, SupportKind};
 
 /// Film grids the page offers for the live solve, coarsest first (N_θ × N_z). The last is
 /// the production grid of the database ([`Grid::DEFAULT`]).
@@ -22,7 +22,7 @@ pub const LIVE_GRIDS: [(usize, usize); 4] = [(36, 9), (48, 11), (60, 13), (72, 1
 pub const DEFAULT_LIVE_GRID: (usize, usize) = (48, 11);
 
 /// Cavitation model names as the page spells them (the CLI spelling).
-pub const CAVITATION_MODELS: [&str; 2] = ["half-sommerfeld", "reynolds"];
+pub const CAVITATION_MODELS: [&str; 2] = Cavitation::NAMES;
 
 /// Why a live request failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -69,11 +69,11 @@ pub struct LiveBearing {
     /// Film moments [M_φx, M_φy], N·m.
     pub moment_nm: [f64; 2],
     /// p_max, Pa.
-    pub p_max_pa: f64,
+    pub pressure_max_pa: f64,
     /// h_min, m.
-    pub h_min_m: f64,
+    pub film_min_m: f64,
     /// Where h_min is: θ (deg, [0, 360)) and z* (eq. 8).
-    pub h_min_at: [f64; 2],
+    pub film_min_at: [f64; 2],
     /// K (N/m), row-major (eq. 16).
     pub k: [[f64; 2]; 2],
     /// C (N·s/m), row-major (eq. 16).
@@ -83,6 +83,45 @@ pub struct LiveBearing {
 }
 
 impl LiveBearing {
+    /// A converged journal state `b` of the film bearing `fb`, with the page's derived
+    /// quantities (centre and slopes in clearance units, where h_min is).
+    pub fn new(b: &BearingState, fb: &Bearing) -> Self {
+        let (c, l) = (fb.clearance_m, fb.length_m);
+        let (xi, eta) = (
+            b.eccentricity * b.attitude_rad.cos(),
+            b.eccentricity * b.attitude_rad.sin(),
+        );
+        let t = b.inclination_rad.tan();
+        let (s_x, s_y) = (
+            t * b.inclination_azimuth_rad.cos(),
+            t * b.inclination_azimuth_rad.sin(),
+        );
+        let min = JournalState::from_cartesian(xi, eta, s_x, s_y).min_film(fb);
+        LiveBearing {
+            name: b.name.clone(),
+            z_m: b.z_m,
+            clearance_m: c,
+            length_m: l,
+            eccentricity: b.eccentricity,
+            attitude_rad: b.attitude_rad,
+            inclination_rad: b.inclination_rad,
+            inclination_azimuth_rad: b.inclination_azimuth_rad,
+            q_r: b.q_r,
+            xi,
+            eta,
+            kx: l / c * s_x,
+            ky: l / c * s_y,
+            force_n: b.force_n,
+            moment_nm: b.moment_nm,
+            pressure_max_pa: b.pressure_max_pa,
+            film_min_m: b.film_min_m,
+            film_min_at: [min.theta_rad.to_degrees(), min.z_star],
+            k: b.k,
+            c: b.c,
+            pressure_pa: b.pressure_pa.clone().unwrap_or_default(),
+        }
+    }
+
     /// M_r = √(ε² + (λ q_r)²) of eq. 6 for any λ.
     pub fn m_r(&self, lambda: f64) -> f64 {
         crate::database::flexible_deformation_index(self.eccentricity, self.q_r, lambda)
@@ -139,45 +178,8 @@ impl LiveState {
         let bearings = s
             .bearings
             .iter()
-            .enumerate()
-            .map(|(i, b)| {
-                let fb = &rig.system.bearings[i];
-                let (c, l) = (fb.clearance_m, fb.length_m);
-                let (xi, eta) = (
-                    b.eccentricity * b.attitude_rad.cos(),
-                    b.eccentricity * b.attitude_rad.sin(),
-                );
-                let t = b.inclination_rad.tan();
-                let (s_x, s_y) = (
-                    t * b.inclination_azimuth_rad.cos(),
-                    t * b.inclination_azimuth_rad.sin(),
-                );
-                let state = crate::film::JournalState::from_cartesian(xi, eta, s_x, s_y);
-                let min = state.min_film(fb);
-                LiveBearing {
-                    name: b.name.clone(),
-                    z_m: b.z_m,
-                    clearance_m: c,
-                    length_m: l,
-                    eccentricity: b.eccentricity,
-                    attitude_rad: b.attitude_rad,
-                    inclination_rad: b.inclination_rad,
-                    inclination_azimuth_rad: b.inclination_azimuth_rad,
-                    q_r: b.q_r,
-                    xi,
-                    eta,
-                    kx: l / c * s_x,
-                    ky: l / c * s_y,
-                    force_n: b.force_n,
-                    moment_nm: b.moment_nm,
-                    p_max_pa: b.pressure_max_pa,
-                    h_min_m: b.film_min_m,
-                    h_min_at: [min.theta_rad.to_degrees(), min.z_star],
-                    k: b.k,
-                    c: b.c,
-                    pressure_pa: b.pressure_pa.clone().unwrap_or_default(),
-                }
-            })
+            .zip(&rig.system.bearings)
+            .map(|(b, fb)| LiveBearing::new(b, fb))
             .collect();
         LiveState {
             load_n: s.load_n,
@@ -199,14 +201,9 @@ impl LiveState {
 }
 
 /// Checks a cavitation model name.
-pub fn parse_cavitation(name: &str) -> Result<rotor::Cavitation, LiveError> {
-    match name {
-        "half-sommerfeld" => Ok(rotor::Cavitation::HalfSommerfeld),
-        "reynolds" => Ok(rotor::Cavitation::Reynolds),
-        other => Err(LiveError::Invalid(format!(
-            "unknown cavitation model `{other}` (half-sommerfeld or reynolds)"
-        ))),
-    }
+pub fn parse_cavitation(name: &str) -> Result<Cavitation, LiveError> {
+    name.parse()
+        .map_err(|e: crate::film::UnknownCavitation| LiveError::Invalid(e.to_string()))
 }
 
 /// Checks a live grid: one of [`LIVE_GRIDS`].
@@ -312,6 +309,12 @@ impl LiveSession {
         &self.rig
     }
 
+    /// The last converged equilibrium (the warm start), e.g. for its database record
+    /// (`StateRecord::from`).
+    pub fn last_state(&self) -> Option<&EquilibriumState> {
+        self.last.as_ref()
+    }
+
     /// Whether a converged state is held for warm starts.
     pub fn has_warm_start(&self) -> bool {
         self.last.is_some()
@@ -343,35 +346,6 @@ impl LiveSession {
     pub fn solve(&mut self, load_n: f64, speed_rpm: f64) -> Result<JsValue, JsError> {
         let s = self.solve_point(load_n, speed_rpm)?;
         Ok(serde_wasm_bindgen::to_value(&s)?)
-    }
-}
-
-impl LiveState {
-    /// The state as a database record (M_r at `lambda`), e.g. to build a small database
-    /// from live solves in tests.
-    pub fn to_record(&self, lambda: f64) -> crate::database::StateRecord {
-        crate::database::StateRecord {
-            converged: self.converged,
-            iterations: self.iterations as u32,
-            residual: self.residual_rel,
-            bearings: self
-                .bearings
-                .iter()
-                .map(|b| crate::database::BearingRecord {
-                    k: b.k,
-                    c: b.c,
-                    eps: b.eccentricity,
-                    phi: b.attitude_rad,
-                    gamma: b.inclination_rad,
-                    alpha: b.inclination_azimuth_rad,
-                    q_r: b.q_r,
-                    m_r: b.m_r(lambda),
-                    p_max: b.p_max_pa,
-                    h_min: b.h_min_m,
-                    converged: true,
-                })
-                .collect(),
-        }
     }
 }
 

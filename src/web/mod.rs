@@ -166,11 +166,7 @@ impl BearingCase {
             self.tilt_deg.to_radians(),
             self.tilt_azimuth_deg.to_radians(),
         );
-        Ok((
-            bearing,
-            state,
-            self.speed_rpm * std::f64::consts::TAU / 60.0,
-        ))
+        Ok((bearing, state, crate::units::rpm_to_rad_s(self.speed_rpm)))
     }
 }
 
@@ -307,7 +303,7 @@ pub fn modal_default_rig_result(
             .iter()
             .map(|j| SupportCoefficients::isotropic(j.node, journal_stiffness, journal_damping))
             .collect();
-        let speed = speed_rpm * std::f64::consts::PI / 30.0;
+        let speed = crate::units::rpm_to_rad_s(speed_rpm);
         let modal = crate::rotor::modal_analysis(asm, speed, &extra, method)?;
         Ok(modal
             .modes

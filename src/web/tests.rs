@@ -3,7 +3,7 @@
 use super::charts::{fmt3, Board, ChartData, CHART_IDS};
 use super::live::{LiveSession, LiveState, LIVE_GRIDS};
 use super::state::PageState;
-use crate::database::{Database, DatabaseMeta};
+use crate::database::{Database, DatabaseMeta, StateRecord};
 use crate::equilibrium::{PointOptions, Rig};
 use crate::film::Grid;
 
@@ -24,7 +24,8 @@ fn small_database(s: &mut LiveSession) -> (Database, Vec<LiveState>) {
     for (j, w) in [2000.0, 4000.0].into_iter().enumerate() {
         for (i, f) in [0.0, 30.0].into_iter().enumerate() {
             let st = s.solve_point(f, w).unwrap();
-            db.set_state(i, j, st.to_record(1.5)).unwrap();
+            let record = StateRecord::from(s.last_state().unwrap());
+            db.set_state(i, j, record).unwrap();
             states.push(st);
         }
     }
@@ -62,7 +63,7 @@ fn live_state_matches_the_rig_solve() {
         // h_min from the state's geometry equals the film solver's (same eq. 7 minimum)
         let h_geo = 1.0 - (a.xi + 0.5 * a.kx).hypot(a.eta + 0.5 * a.ky);
         let h_geo2 = 1.0 - (a.xi - 0.5 * a.kx).hypot(a.eta - 0.5 * a.ky);
-        assert!((h_geo.min(h_geo2) * a.clearance_m - a.h_min_m).abs() < 1e-12);
+        assert!((h_geo.min(h_geo2) * a.clearance_m - a.film_min_m).abs() < 1e-12);
     }
     assert_eq!(live.node_z_m.len(), direct.deflection.len());
 }
@@ -147,7 +148,7 @@ fn pressure_map_is_the_solver_field_transposed_and_closed() {
     // The map's maximum is the solver's p_max on the grid (the solver may refine it
     // between nodes, never below the grid maximum).
     let grid_max = p.values.iter().cloned().fold(0.0, f64::max) / scale;
-    assert!(grid_max <= b.p_max_pa * (1.0 + 1e-12) && grid_max > 0.9 * b.p_max_pa);
+    assert!(grid_max <= b.pressure_max_pa * (1.0 + 1e-12) && grid_max > 0.9 * b.pressure_max_pa);
 }
 
 #[test]
@@ -320,7 +321,7 @@ fn the_default_live_grid_agrees_with_the_database_grid() {
             let (m, k, p) = (
                 rel(x.m_r(1.5), y.m_r(1.5)),
                 rel(x.trace_k(), y.trace_k()),
-                rel(x.p_max_pa, y.p_max_pa),
+                rel(x.pressure_max_pa, y.pressure_max_pa),
             );
             println!("{at}: M_r {m:.2e}, T_r(K) {k:.2e}, p_max {p:.2e}");
             assert!(m < 5e-3, "{at}: M_r {m}");
