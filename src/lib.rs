@@ -36,6 +36,7 @@ pub mod plot;
 pub mod rotor;
 pub mod study;
 pub mod view;
+pub mod units;
 pub mod web;
 /// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
 #[cfg(target_arch = "wasm32")]

@@ -8,10 +8,7 @@ use super::error::{invalid, DynamicsError};
 use super::model::{DynMode, DynamicModel};
 use super::sources::{CoefficientSource, JournalCoefficients};
 
-/// rpm → rad/s.
-pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::TAU / 60.0
-}
+pub use crate::units::rpm_to_rad_s;
 
 /// Checks a speed list: non-empty, finite, positive, strictly increasing.
 pub(crate) fn check_speeds(speeds_rpm: &[f64]) -> Result<(), DynamicsError> {
@@ -32,26 +29,10 @@ pub(crate) fn check_speeds(speeds_rpm: &[f64]) -> Result<(), DynamicsError> {
     Ok(())
 }
 
-/// `n` equally spaced values from `a` to `b` inclusive (n = 1: just `a`).
+/// `n` equally spaced values from `a` to `b` inclusive (n = 1: just `a`): the checked
+/// [`crate::units::checked_linspace`] with the error in this module's terms.
 pub fn linspace(a: f64, b: f64, n: usize) -> Result<Vec<f64>, DynamicsError> {
-    if !(a.is_finite() && b.is_finite()) || n == 0 || (n > 1 && b <= a) {
-        return Err(invalid(
-            "range",
-            format!("{a}:{b}:{n} needs finite ends, max > min and n ≥ 1"),
-        ));
-    }
-    if n == 1 {
-        return Ok(vec![a]);
-    }
-    Ok((0..n)
-        .map(|i| {
-            if i + 1 == n {
-                b
-            } else {
-                a + (b - a) * i as f64 / (n - 1) as f64
-            }
-        })
-        .collect())
+    crate::units::checked_linspace(a, b, n).map_err(|e| invalid("range", e.to_string()))
 }
 
 /// One step of a sweep: the coefficients at `speed_rpm` from `source` and the lowest

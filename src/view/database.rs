@@ -62,7 +62,7 @@ impl DatabaseSummary {
         for (_, _, s) in db.cells() {
             for (b, r) in s.bearings.iter().enumerate() {
                 if s.is_valid(b) {
-                    max_gamma = max_gamma.max(r.gamma);
+                    max_gamma = max_gamma.max(r.inclination_rad);
                 }
             }
         }

@@ -26,7 +26,7 @@ fn rig(md: &mut String, s: &Study) {
         .and_then(|b| {
             let last = s.coefficients.loads_n.len().checked_sub(1)?;
             Some((
-                s.coefficients.at(last, b)?.eps,
+                s.coefficients.at(last, b)?.eccentricity,
                 s.coefficients.loads_n[last],
             ))
         })
