@@ -32,12 +32,6 @@ pub mod plot;
 pub mod rotor;
 pub mod study;
 pub mod web;
-/// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
-#[cfg(target_arch = "wasm32")]
-pub mod web_bench;
-/// The wasm facade of the rotordynamics session (Campbell, modes, participation).
-#[cfg(target_arch = "wasm32")]
-pub mod web_dynamics;
 
 /// The crate version, as built.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

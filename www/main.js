@@ -1,6 +1,8 @@
 // Glue only: wire the controls, the solver worker, the database fetch and the canvases to the
 // Rust/wasm side (src/web/). Chart data, drawing, hover texts, CSV, URL validation: all Rust.
 import init, { version, Charts, parseQuery, stateQuery, liveGrids, lastPanic } from './pkg/rotorlab.js';
+import { NewestQueue } from './queue.js';
+import { hasStudy } from './site.js';
 
 const $ = (id) => document.getElementById(id);
 const LIVE_CHARTS = ['pressure', 'film', 'rotor', 'mr', 'k', 'c', 'trk', 'ratio'];
@@ -10,10 +12,13 @@ const DYN_CHARTS = ['campbell', 'modes', 'participation'];
 const DYN_SWEEP = { speedMin: 1000, speedMax: 8000, nSpeeds: 36 };
 
 // Measurements read by the browser test (tests/e2e) and shown nowhere else.
-const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0, workerRestarts: 0, dynAvailable: null, dynMs: [], dynResults: 0 };
-// The browser test's hook for the panic path (a deliberate Rust panic in the worker).
+const perf = { firstPlotMs: null, redrawMs: [], solveMs: [], drawMs: [], results: 0, errors: 0, draws: 0, workerRestarts: 0, dynMs: [], dynResults: 0 };
+// The browser test's hook for the panic path (a deliberate Rust panic in the worker; only
+// wasm built with the cargo feature `test-hooks` has it, see www/worker.js).
 window.rotorlabDebug = { panicWorker: () => worker.postMessage({ type: 'debug-panic' }) };
 window.rotorlabPerf = perf;
+// a site built without the study report (scripts/build-site) leaves its link out
+if (!hasStudy) $('study-note').remove();
 
 // --- banners ---------------------------------------------------------------------------------
 function setBanner(kind, text, notice = false) {
@@ -176,8 +181,7 @@ for (const tools of document.querySelectorAll('.tools[data-for]')) {
 
 // --- the solver worker -------------------------------------------------------------------------
 let worker = null;
-let inFlight = null; // the request being solved
-let queued = null; // the newest request waiting (older ones are dropped)
+const solves = new NewestQueue(send);
 let nextId = 1;
 
 function startWorker() {
@@ -194,7 +198,7 @@ function startWorker() {
 const MAX_RESTARTS = 3;
 function restartWorker(retry) {
   worker?.terminate();
-  inFlight = null;
+  solves.forget();
   if (perf.workerRestarts >= MAX_RESTARTS) {
     setBanner('solver', 'The solver keeps failing; the plots keep the last converged state. Reload the page to try again.');
     worker = null;
@@ -207,8 +211,7 @@ function restartWorker(retry) {
 }
 
 function send(req) {
-  if (!worker) return;
-  inFlight = req;
+  if (!worker) return false;
   $('solve-status').textContent = 'solving…';
   worker.postMessage(req);
 }
@@ -223,15 +226,13 @@ function requestSolve(tInput = performance.now()) {
     grid: state.grid,
     tInput,
   };
-  if (inFlight) queued = req;
-  else send(req);
+  solves.request(req);
 }
 
 function onWorkerMessage(e) {
   const m = e.data;
   if (m.type === 'ready') return;
-  const req = inFlight;
-  inFlight = null;
+  const req = solves.take();
   if (m.type === 'result') {
     perf.results += 1;
     perf.solveMs.push(m.solveMs);
@@ -259,37 +260,30 @@ function onWorkerMessage(e) {
     // the request that panicked is not retried (it would panic again)
     if (m.panic) restartWorker(false);
   }
-  if (queued) {
-    const next = queued;
-    queued = null;
-    send(next);
-  }
+  solves.next();
 }
 
 // --- the dynamics worker (charts 5–7) ---------------------------------------------------------
-// Started once the database is here (it needs it); left out cleanly when this build has no
-// DynamicsSession.
+// Started once the database is here (it needs it).
 let dyn = null;
 let dynReady = false;
-let dynBytes = null;
-let dynInFlight = false;
-let dynQueued = null;
+const sweeps = new NewestQueue((req) => dyn.postMessage(req));
 
 function startDynamics(bytes) {
-  dynBytes = bytes;
   dyn = new Worker(new URL('./dyn-worker.js', import.meta.url), { type: 'module' });
   dyn.onmessage = onDynMessage;
   dyn.onerror = (e) => {
     e.preventDefault();
     setBanner('dynamics', `The dynamics worker failed: ${e.message || 'unknown error'}. Charts 5–7 keep their last state.`);
   };
+  $('panel-dyn').hidden = false;
+  $('dyn-status').textContent = 'building the reduced rotor model…';
+  dyn.postMessage({ type: 'init', bytes: bytes.buffer }, [bytes.buffer]);
 }
 
 function requestDynamics() {
   if (!dynReady) return;
-  const req = { type: 'campbell', id: nextId++, load: state.load_n, ...DYN_SWEEP };
-  if (dynInFlight) dynQueued = req;
-  else { dynInFlight = true; dyn.postMessage(req); }
+  sweeps.request({ type: 'campbell', id: nextId++, load: state.load_n, ...DYN_SWEEP });
 }
 
 function showCriticals(list) {
@@ -309,21 +303,12 @@ function showCriticals(list) {
 
 function onDynMessage(e) {
   const m = e.data;
-  if (m.type === 'available') {
-    perf.dynAvailable = m.available;
-    if (!m.available) { dyn.terminate(); dyn = null; return; }
-    $('panel-dyn').hidden = false;
-    $('dyn-status').textContent = 'building the reduced rotor model…';
-    dyn.postMessage({ type: 'init', bytes: dynBytes.buffer }, [dynBytes.buffer]);
-    dynBytes = null;
-    return;
-  }
   if (m.type === 'ready') {
     dynReady = true;
     requestDynamics();
     return;
   }
-  dynInFlight = false;
+  sweeps.take();
   if (m.type === 'result') {
     perf.dynResults += 1;
     perf.dynMs.push(m.ms);
@@ -341,12 +326,7 @@ function onDynMessage(e) {
     setBanner('dynamics', `The Campbell diagram could not be computed: ${m.message}. Charts 5–7 keep their last state.`);
     $('dyn-status').textContent = 'not available for this load';
   }
-  if (dynQueued) {
-    const next = dynQueued;
-    dynQueued = null;
-    dynInFlight = true;
-    dyn.postMessage(next);
-  }
+  sweeps.next();
 }
 
 // --- the database ----------------------------------------------------------------------------

@@ -1,49 +1,38 @@
 // Module worker: the live coupled solve, off the main thread. Glue only — the session, its
 // warm start and all physics are in Rust (src/web/live.rs).
 //
-// Protocol. In: {type: 'solve', id, load, speed, cavitation, grid: [nθ, nz]}.
-// Out: {type: 'ready'}; {type: 'result', id, state, solveMs, rebuilt};
-//      {type: 'error', id, message, panic}.
+// Protocol. In: {type: 'solve', id, load, speed, cavitation, grid: [nθ, nz]};
+// {type: 'debug-panic'} (the browser test's panic path; only builds with the cargo feature
+// `test-hooks` export `debugPanic`). Out: {type: 'ready'}; {type: 'result', id, state,
+// solveMs, rebuilt}; {type: 'error', id, message, panic}.
 // Only the newest pending request is solved: requests that arrive while a solve runs replace
 // each other, the stale ones are dropped (the page also keeps at most one in flight).
-import init, { LiveSession, debugPanic, lastPanic } from './pkg/rotorlab.js';
+import * as rl from './pkg/rotorlab.js';
+import { describeError, newestOnly } from './worker-common.js';
 
 let session = null;
-let pending = null;
-let scheduled = false;
 let poisoned = false;
-const ready = init();
+const ready = rl.default();
 
 ready.then(() => postMessage({ type: 'ready' }), (err) => {
   postMessage({ type: 'error', id: -1, message: `the solver could not start: ${err}`, panic: true });
 });
 
-// The Rust panic message (kept by the panic hook) instead of the bare "unreachable".
-function panicMessage(err) {
-  try {
-    return lastPanic() || String(err);
-  } catch {
-    return String(err);
-  }
+// Reports `err` for request `id`; after a Rust panic this worker stops (the page starts a
+// fresh one).
+function fail(id, err) {
+  const { message, panic } = describeError(err, rl.lastPanic);
+  if (panic) poisoned = true;
+  postMessage({ type: 'error', id, message, panic });
+  if (panic) close();
 }
 
-function schedule() {
-  if (!scheduled) {
-    scheduled = true;
-    setTimeout(run, 0);
-  }
-}
-
-async function run() {
-  await ready;
-  scheduled = false;
-  const req = pending;
-  pending = null;
-  if (!req || poisoned) return;
+const solves = newestOnly(ready, (req) => {
+  if (poisoned) return;
   try {
     let rebuilt = false;
     if (!session) {
-      session = new LiveSession(req.cavitation, req.grid[0], req.grid[1]);
+      session = new rl.LiveSession(req.cavitation, req.grid[0], req.grid[1]);
       rebuilt = true;
     } else {
       rebuilt = session.reconfigure(req.cavitation, req.grid[0], req.grid[1]);
@@ -53,29 +42,24 @@ async function run() {
     const solveMs = performance.now() - t0;
     postMessage({ type: 'result', id: req.id, state, solveMs, rebuilt });
   } catch (err) {
-    // A Rust panic aborts as a WebAssembly.RuntimeError ("unreachable"); the module's memory
-    // can no longer be trusted, so this worker stops and the page starts a fresh one.
-    const panic = err instanceof WebAssembly.RuntimeError;
-    if (panic) poisoned = true;
-    postMessage({ type: 'error', id: req.id, message: panic ? panicMessage(err) : String(err && err.message ? err.message : err), panic });
-    if (panic) close();
+    fail(req.id, err);
   }
-  if (pending) schedule();
-}
+});
 
 onmessage = async (e) => {
   if (e.data && e.data.type === 'solve') {
-    pending = e.data;
-    schedule();
+    solves.put(e.data);
+    solves.schedule();
   } else if (e.data && e.data.type === 'debug-panic') {
-    // the browser test's panic path (see debugPanic in src/web/live.rs)
     await ready;
+    if (typeof rl.debugPanic !== 'function') {
+      postMessage({ type: 'error', id: -1, message: 'this build has no debugPanic (cargo feature test-hooks)', panic: false });
+      return;
+    }
     try {
-      debugPanic();
+      rl.debugPanic();
     } catch (err) {
-      poisoned = true;
-      postMessage({ type: 'error', id: -1, message: panicMessage(err), panic: err instanceof WebAssembly.RuntimeError });
-      close();
+      fail(-1, err);
     }
   }
 };

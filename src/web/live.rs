@@ -377,6 +377,9 @@ impl LiveState {
 
 /// Panics on purpose: the page's browser test calls it in the worker to check that a Rust
 /// panic becomes a banner and a fresh worker (console_error_panic_hook logs the message).
+/// Exported to wasm only with the cargo feature `test-hooks` (the browser test's build), never
+/// in the page's production build.
+#[cfg(any(feature = "test-hooks", not(target_arch = "wasm32")))]
 #[wasm_bindgen(js_name = debugPanic)]
 pub fn debug_panic() {
     panic!("deliberate panic requested by the page's error-path test");

@@ -1,11 +1,24 @@
 //! The thin `#[wasm_bindgen]` facade: the only module that knows about JavaScript.
 //!
 //! Everything here converts arguments, calls the pure-Rust core and converts results back.
+//! Every `#[wasm_bindgen]` export of the crate lives under this module, and each is a shim
+//! over a plain-Rust function that native clippy and the native tests see.
+//!
+//! Cargo features select what the wasm build exports beyond the page's API (native builds
+//! always compile both, so that their bodies are linted and tested):
+//!
+//! * `bench` — [`bench`], the criterion bench bodies for `scripts/bench-wasm`;
+//! * `test-hooks` — [`live::debug_panic`], the browser test's deliberate panic
+//!   (`scripts/test` builds the browser test's wasm with it; `scripts/build-site` and
+//!   `scripts/demo` do not).
 
 use wasm_bindgen::prelude::*;
 
+#[cfg(any(feature = "bench", not(target_arch = "wasm32")))]
+pub mod bench;
 pub mod canvas;
 pub mod charts;
+pub mod dynamics;
 pub mod live;
 pub mod state;
 #[cfg(test)]
@@ -13,6 +26,7 @@ mod tests;
 
 pub use canvas::Charts;
 pub use charts::{Board, ChartData, DatabaseSummary, Readout, CHART_IDS};
+pub use dynamics::DynamicsSession;
 pub use live::{LiveBearing, LiveError, LiveSession, LiveState, LIVE_GRIDS};
 pub use state::{PageState, ParsedState};
 

@@ -147,36 +147,25 @@ try {
   const r0 = await page.evaluate(readouts);
   check('readouts shown', r0.eps && r0.m_r && r0.p_max, JSON.stringify(r0));
 
-  // charts 5–7: only when this build has DynamicsSession (otherwise the panel stays hidden)
-  await page.waitForFunction(() => window.rotorlabPerf.dynAvailable !== null, null, { timeout: 30000 });
-  const dynAvailable = await page.evaluate(() => window.rotorlabPerf.dynAvailable);
-  let d0 = null;
-  if (dynAvailable) {
-    await page.waitForFunction(() => window.rotorlabPerf.dynResults >= 1, null, { timeout: 120000 });
-    d0 = await page.evaluate(canvasSummary);
-    for (const id of DYN) check(`canvas ${id} has content`, d0[id] && d0[id].ink > 0.01, d0[id] ? `${(100 * d0[id].ink).toFixed(1)} % ink` : 'not drawn');
-    const crit = await page.textContent('#criticals');
-    check('critical speeds listed', /rpm/.test(crit), crit);
-  } else {
-    check('without DynamicsSession charts 5–7 are left out', await page.evaluate(() => document.getElementById('panel-dyn').hidden));
-    console.log('info: this build has no DynamicsSession: charts 5–7 left out');
-  }
+  // charts 5–7: the dynamics worker's first Campbell sweep
+  await page.waitForFunction(() => window.rotorlabPerf.dynResults >= 1, null, { timeout: 120000 });
+  const d0 = await page.evaluate(canvasSummary);
+  for (const id of DYN) check(`canvas ${id} has content`, d0[id] && d0[id].ink > 0.01, d0[id] ? `${(100 * d0[id].ink).toFixed(1)} % ink` : 'not drawn');
+  const crit = await page.textContent('#criticals');
+  check('critical speeds listed', /rpm/.test(crit), crit);
 
   const dynBefore = await page.evaluate(() => window.rotorlabPerf.dynResults);
-  let d1 = null;
   await moveSlider(page, 'load', 25);
   const c1 = await page.evaluate(canvasSummary);
   const r1 = await page.evaluate(readouts);
   for (const id of LIVE) check(`canvas ${id} changes with the load`, c1[id] && c1[id].hash !== c0[id].hash);
   check('readouts change with the load', r1.eps !== r0.eps && r1.load !== r0.load, `ε ${r0.eps} → ${r1.eps}, p_max ${r0.p_max} → ${r1.p_max}`);
-  if (dynAvailable) {
-    await page.waitForFunction((b) => window.rotorlabPerf.dynResults > b, dynBefore, { timeout: 120000 });
-    d1 = await page.evaluate(canvasSummary);
-    for (const id of DYN) check(`canvas ${id} changes with the load`, d1[id] && d1[id].hash !== d0[id].hash);
-    const dm = await page.evaluate(() => window.rotorlabPerf.dynMs);
-    perfOut.campbellMs = median(dm);
-    console.log(`info Campbell sweep (${dm.length}): median ${perfOut.campbellMs.toFixed(0)} ms`);
-  }
+  await page.waitForFunction((b) => window.rotorlabPerf.dynResults > b, dynBefore, { timeout: 120000 });
+  const d1 = await page.evaluate(canvasSummary);
+  for (const id of DYN) check(`canvas ${id} changes with the load`, d1[id] && d1[id].hash !== d0[id].hash);
+  const dm = await page.evaluate(() => window.rotorlabPerf.dynMs);
+  perfOut.campbellMs = median(dm);
+  console.log(`info Campbell sweep (${dm.length}): median ${perfOut.campbellMs.toFixed(0)} ms`);
 
   await moveSlider(page, 'speed', 6000);
   const c2 = await page.evaluate(canvasSummary);
@@ -184,13 +173,11 @@ try {
   for (const id of LIVE) check(`canvas ${id} changes with the speed`, c2[id] && c2[id].hash !== c1[id].hash);
   check('readouts change with the speed', r2.eps !== r1.eps && r2.speed !== r1.speed, `ε ${r1.eps} → ${r2.eps}`);
   check('state is in the URL', /F=25&rpm=6000/.test(page.url()), page.url());
-  if (dynAvailable) {
-    // the sweep belongs to the load; the live speed is marked on it and moves with the slider
-    const dynNow = await page.evaluate(() => window.rotorlabPerf.dynResults);
-    check('Campbell diagram marks the new speed without a new sweep',
-      c2.campbell && c2.campbell.hash !== d1.campbell.hash && dynNow === dynBefore + 1,
-      `sweeps ${dynNow - dynBefore} since the load move`);
-  }
+  // the sweep belongs to the load; the live speed is marked on it and moves with the slider
+  const dynNow = await page.evaluate(() => window.rotorlabPerf.dynResults);
+  check('Campbell diagram marks the new speed without a new sweep',
+    c2.campbell && c2.campbell.hash !== d1.campbell.hash && dynNow === dynBefore + 1,
+    `sweeps ${dynNow - dynBefore} since the load move`);
 
   // slider move → redrawn plots, each move waited for (what a student dragging sees per step)
   await page.evaluate(() => { for (const k of ['redrawMs', 'solveMs', 'drawMs']) window.rotorlabPerf[k].length = 0; });
@@ -277,7 +264,8 @@ try {
   await moveSlider(page, 'load', 18);
   check('the next valid move solves and clears the banner', (await page.$('[data-kind="solver"]')) === null);
 
-  // a Rust panic in the worker → banner, a fresh worker, the page keeps working
+  // a Rust panic in the worker → banner, a fresh worker, the page keeps working (debugPanic:
+  // pkg/ must be built with the cargo feature test-hooks, as scripts/test does)
   await page.evaluate(() => window.rotorlabDebug.panicWorker());
   await page.waitForSelector('[data-kind="solver"]', { timeout: 20000 });
   const panicBanner = await page.textContent('[data-kind="solver"]');
