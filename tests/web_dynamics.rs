@@ -22,10 +22,13 @@ fn small_database() -> Vec<u8> {
 
 /// The Campbell view of the reference session (the core, not the facade) on `bytes`.
 fn native_view(bytes: &[u8]) -> CampbellView {
-    Session::new(RotorModel::default_rig(), &Database::from_bytes(bytes).unwrap())
-        .unwrap()
-        .campbell_view(10.0, 1000.0, 8000.0, 71)
-        .unwrap()
+    Session::new(
+        RotorModel::default_rig(),
+        &Database::from_bytes(bytes).unwrap(),
+    )
+    .unwrap()
+    .campbell_view(10.0, 1000.0, 8000.0, 71)
+    .unwrap()
 }
 
 /// What `campbell` returns, as the page reads it.
@@ -67,7 +70,10 @@ fn campbell_matches_the_native_session() {
     let bytes = small_database();
     let mut s = DynamicsSession::new(&bytes).unwrap();
     let js = s.campbell(10.0, 1000.0, 8000.0, 71).unwrap();
-    check_reply(serde_wasm_bindgen::from_value(js).unwrap(), native_view(&bytes));
+    check_reply(
+        serde_wasm_bindgen::from_value(js).unwrap(),
+        native_view(&bytes),
+    );
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -89,7 +95,12 @@ fn the_plain_campbell_body_matches_the_native_session() {
     let mut s = DynamicsSession::create(&bytes).unwrap();
     let view = s.campbell_view(10.0, 1000.0, 8000.0, 71).unwrap();
     let json = serde_json::to_value(&view).unwrap();
-    let keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+    let keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
     assert_eq!(keys.len(), 4, "{keys:?}");
     check_reply(serde_json::from_value(json).unwrap(), native_view(&bytes));
 }

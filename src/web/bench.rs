@@ -165,13 +165,20 @@ mod tests {
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
         let w = film_static_solve_result().unwrap();
         let page = solve_bearing_result(&facade_case()).unwrap();
-        assert!(close(w, page.load_capacity), "{w} vs {}", page.load_capacity);
+        assert!(
+            close(w, page.load_capacity),
+            "{w} vs {}",
+            page.load_capacity
+        );
         let kxx = film_coefficients_result().unwrap();
         let page = bearing_coefficients_result(&facade_case()).unwrap();
         assert!(close(kxx, page.k[0][0]), "{kxx} vs {}", page.k[0][0]);
         // ∂F_x/∂x of the exact tangents is K_xx (up to sign and the difference step).
         let dfx = film_jacobian_result().unwrap();
-        assert!((dfx.abs() - kxx.abs()).abs() <= 0.05 * kxx.abs(), "{dfx} vs {kxx}");
+        assert!(
+            (dfx.abs() - kxx.abs()).abs() <= 0.05 * kxx.abs(),
+            "{dfx} vs {kxx}"
+        );
     }
 
     #[test]
