@@ -35,8 +35,8 @@ pub mod film;
 pub mod plot;
 pub mod rotor;
 pub mod study;
-pub mod view;
 pub mod units;
+pub mod view;
 pub mod web;
 
 /// The crate version, as built.

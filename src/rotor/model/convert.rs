@@ -111,7 +111,7 @@ fn disk(
     let key = |k: &str| format!("{prefix}.{k}");
     let span = d.span();
     let d = d.get_ref();
-    let node = resolve_node(ctx, &prefix, span.clone(), &d.node, &d.z, &node_z, None)?;
+    let node = resolve_node(ctx, &prefix, span.clone(), &d.node, &d.z, node_z, None)?;
     if let Some(n) = &d.node {
         ctx.record(&key("node"), n);
     } else if let Some(z) = &d.z {
@@ -273,7 +273,7 @@ fn support(
     let key = |k: &str| format!("{prefix}.{k}");
     let span = s.span();
     let s = s.get_ref();
-    let node = resolve_node(ctx, &prefix, span.clone(), &s.node, &s.z, &node_z, None)?;
+    let node = resolve_node(ctx, &prefix, span.clone(), &s.node, &s.z, node_z, None)?;
     if let Some(n) = &s.node {
         ctx.record(&key("node"), n);
     } else if let Some(z) = &s.z {
@@ -432,7 +432,7 @@ fn end_load(
         Some(el) => {
             let span = el.span();
             let el = el.get_ref();
-            let node = resolve_node(ctx, "end_load", span, &el.node, &el.z, &node_z, Some(last))?;
+            let node = resolve_node(ctx, "end_load", span, &el.node, &el.z, node_z, Some(last))?;
             if let Some(n) = &el.node {
                 ctx.record("end_load.node", n);
             }
