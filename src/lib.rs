@@ -19,6 +19,7 @@
 //!   drawing backends (SVG natively, an HTML canvas in the page).
 //! * [`study`] — the paper's §3 study on a rig: data for Figs. 8–15 and the Markdown
 //!   report with SVG figures (`rotorlab study`).
+//! * [`limits`] — input limits and the shared checks of user-given numbers (docs/limits.md).
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
@@ -28,6 +29,7 @@ pub mod database;
 pub mod dynamics;
 pub mod equilibrium;
 pub mod film;
+pub mod limits;
 pub mod plot;
 pub mod rotor;
 pub mod study;

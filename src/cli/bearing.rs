@@ -107,9 +107,9 @@ pub fn run(args: &BearingArgs) -> i32 {
 }
 
 fn compute(args: &BearingArgs) -> Result<Output, String> {
+    use super::args as cli;
     let grid = match &args.grid {
-        Some(text) => Grid::parse(text)
-            .ok_or_else(|| format!("--grid {text}: expected NTHETAxNZ, e.g. 72x15"))?,
+        Some(text) => cli::grid(text)?,
         None => Grid::default(),
     };
     let cavitation = Cavitation::parse(&args.cavitation)
@@ -123,21 +123,28 @@ fn compute(args: &BearingArgs) -> Result<Output, String> {
     .map_err(|e| e.to_string())?
     .with_grid(grid)
     .with_cavitation(cavitation);
-    for g in &args.groove {
-        let (centre, width) = g
-            .split_once(':')
-            .and_then(|(a, b)| Some((a.trim().parse::<f64>().ok()?, b.trim().parse::<f64>().ok()?)))
-            .ok_or_else(|| format!("--groove {g}: expected CENTRE_DEG:WIDTH_DEG"))?;
+    for (centre, width) in cli::grooves(&args.groove)? {
         bearing = bearing.with_groove(centre.to_radians(), width.to_radians());
     }
-    if !args.speed_rpm.is_finite() {
-        return Err(format!("--speed-rpm {} must be finite", args.speed_rpm));
-    }
+    cli::speed("speed-rpm", args.speed_rpm)?;
     if !(args.tilt_deg.is_finite() && args.tilt_deg.abs() < 90.0) {
         return Err(format!(
-            "--tilt-deg {} must lie in (-90, 90)",
-            args.tilt_deg
+            "--tilt-deg = {} is outside the allowed range (-90, 90)",
+            rotorlab::limits::show(args.tilt_deg)
         ));
+    }
+    cli::angle("tilt-azimuth-deg", args.tilt_azimuth_deg)?;
+    if let Some(eps) = args.eps {
+        rotorlab::limits::check_eccentricity("--eps", eps).map_err(|e| e.to_string())?;
+    }
+    if let Some(a) = args.attitude_deg {
+        cli::angle("attitude-deg", a)?;
+    }
+    if let Some(w) = args.load_n {
+        cli::load("load-n", w)?;
+    }
+    if let Some(a) = args.load_angle_deg {
+        cli::angle("load-angle-deg", a)?;
     }
     let omega = args.speed_rpm * TAU / 60.0;
     let mut solver = FilmSolver::new(&bearing).map_err(|e| e.to_string())?;
@@ -207,7 +214,7 @@ fn print_text(o: &Output) {
         o.force_n[0], o.force_n[1], o.load_n, o.moment_nm[0], o.moment_nm[1]
     );
     if let (Some(s), Some(psi)) = (o.sommerfeld, o.attitude_angle_deg) {
-        println!("Sommerfeld number {s:.6}, attitude angle to the load {psi:.3} deg");
+        println!("Sommerfeld number {}, attitude angle to the load {psi:.3} deg", rotorlab::limits::Show(s));
     }
     println!(
         "p_max {:.6e} Pa at theta {:.2} deg, z {:.5} m; h_min {:.6e} m at theta {:.2} deg, z {:.5} m",

@@ -12,13 +12,12 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use rotorlab::database::build::{
-    empty_database, linspace, solve_column_with_progress, store_column, BuildOptions,
+    empty_database, solve_column_with_progress, store_column, BuildOptions,
 };
 use rotorlab::database::{Shard, StateRecord};
 use rotorlab::equilibrium::Rig;
-use rotorlab::film::Grid;
-use rotorlab::rotor::RotorModel;
 
+use super::args::{parse_range, Quantity};
 use super::db::write_database;
 
 /// Arguments of `rotorlab build-db`.
@@ -60,25 +59,6 @@ pub struct BuildDbArgs {
     json: bool,
 }
 
-/// Parses `START:STOP:COUNT` into an evenly spaced axis.
-fn parse_axis(what: &str, spec: &str) -> Result<Vec<f64>, String> {
-    let bad = || format!("--{what} must look like START:STOP:COUNT (e.g. 0:30:31), got `{spec}`");
-    let parts: Vec<&str> = spec.split(':').map(str::trim).collect();
-    let [a, b, n] = parts.as_slice() else {
-        return Err(bad());
-    };
-    let start: f64 = a.parse().map_err(|_| bad())?;
-    let stop: f64 = b.parse().map_err(|_| bad())?;
-    let count: usize = n.parse().map_err(|_| bad())?;
-    if !(start.is_finite() && stop.is_finite()) || count == 0 {
-        return Err(bad());
-    }
-    if count > 1 && stop <= start {
-        return Err(format!("--{what}: STOP must exceed START when COUNT > 1"));
-    }
-    Ok(linspace(start, stop, count))
-}
-
 #[derive(Serialize)]
 struct Summary {
     out: String,
@@ -88,6 +68,8 @@ struct Summary {
     states: usize,
     converged_states: usize,
     converged_fraction: f64,
+    /// Valid (state converged and bearing converged) entries over all bearings.
+    valid_entries: usize,
     threads: usize,
     wall_s: f64,
     states_per_s: f64,
@@ -95,9 +77,13 @@ struct Summary {
 }
 
 fn build(args: &BuildDbArgs) -> Result<Option<Summary>, String> {
+    let model = super::args::read_model(args.model.as_deref())?;
     if args.out.exists() {
         if args.skip_existing {
-            super::db::read_database(&args.out)?;
+            let db = super::db::read_database(&args.out)?;
+            rotorlab::database::check_model(&db, &model, false).map_err(|e| {
+                format!("{}: {e}; remove it or use --force", args.out.display())
+            })?;
             eprintln!("{} exists and decodes; skipped", args.out.display());
             return Ok(None);
         }
@@ -108,28 +94,24 @@ fn build(args: &BuildDbArgs) -> Result<Option<Summary>, String> {
             ));
         }
     }
-    let loads = parse_axis("loads", &args.loads)?;
-    let speeds = parse_axis("speeds", &args.speeds)?;
+    let loads = parse_range("loads", &args.loads, Quantity::Load, "0:30:31")?;
+    let speeds = parse_range("speeds", &args.speeds, Quantity::Speed, "1000:8000:141")?;
+    let lambda = super::args::lambda(args.lambda)?;
+    if let Some(t) = args.threads {
+        super::args::count("threads", t, rotorlab::limits::MAX_THREADS, "")?;
+    }
     let shard: Shard = match &args.shard {
         Some(s) => s.parse().map_err(|e| format!("--shard: {e}"))?,
         None => Shard::FULL,
     };
-    let model = match &args.model {
-        Some(path) => {
-            let text =
-                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            RotorModel::from_toml_str(&text).map_err(|e| format!("{}: {e}", path.display()))?
-        }
-        None => RotorModel::default_rig(),
-    };
     let grid = match args.grid.as_deref() {
-        None => Grid::default(),
-        Some(g) => Grid::parse(g).ok_or("--grid must look like 72x15")?,
+        None => Default::default(),
+        Some(g) => super::args::grid(g)?,
     };
     let rig = Rig::new(model, Some(grid)).map_err(|e| e.to_string())?;
     let opts = BuildOptions {
         grid: Some(grid),
-        lambda: args.lambda,
+        lambda,
         ..BuildOptions::default()
     };
     let mut db = empty_database(&rig, &loads, &speeds, shard, &opts).map_err(|e| e.to_string())?;
@@ -183,6 +165,7 @@ fn build(args: &BuildDbArgs) -> Result<Option<Summary>, String> {
         states: db.n_cells(),
         converged_states: db.converged_states(),
         converged_fraction: db.converged_fraction(),
+        valid_entries: (0..db.n_bearings()).map(|b| db.valid_entries(b)).sum(),
         threads,
         wall_s,
         states_per_s: db.n_cells() as f64 / wall_s,
@@ -203,7 +186,8 @@ pub fn run(args: &BuildDbArgs) -> i32 {
             } else {
                 println!(
                     "built {} (shard {}, {} bytes): {} states ({} loads × {} speeds{}), \
-                     converged {} ({:.2} %), {:.1} s wall on {} threads, {:.2} states/s",
+                     converged {} ({:.2} %), {} valid bearing entries, {:.1} s wall on {} threads, \
+                     {:.2} states/s",
                     s.out,
                     s.shard,
                     s.bytes,
@@ -217,6 +201,7 @@ pub fn run(args: &BuildDbArgs) -> i32 {
                     },
                     s.converged_states,
                     100.0 * s.converged_fraction,
+                    s.valid_entries,
                     s.wall_s,
                     s.threads,
                     s.states_per_s

@@ -42,8 +42,25 @@ pub struct MergeDbArgs {
 
 /// Reads and decodes a database file; the error names the file.
 pub(crate) fn read_database(path: &Path) -> Result<Database, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    Database::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+    let bytes = read_bounded(path)?;
+    Database::read(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Reads a database file, refusing files larger than the largest database the limits allow
+/// (docs/limits.md) before reading them into memory.
+fn read_bounded(path: &Path) -> Result<Vec<u8>, String> {
+    // Entries × (16 f64 + 1 flag) + cells × (f64 + u32 + flag) + header: 1 GiB is generous.
+    const MAX_FILE_BYTES: u64 = 1 << 30;
+    let len = std::fs::metadata(path)
+        .map_err(|e| format!("{}: {e}", path.display()))?
+        .len();
+    if len > MAX_FILE_BYTES {
+        return Err(format!(
+            "{}: {len} bytes is larger than any database within docs/limits.md ({MAX_FILE_BYTES} bytes)",
+            path.display()
+        ));
+    }
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Writes a database file atomically: to `<path>.tmp` in the same directory, flushed to
@@ -121,8 +138,14 @@ struct DbInfo {
 }
 
 fn info(path: &Path, args: &DbInfoArgs) -> Result<DbInfo, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let db = Database::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    super::args::count(
+        "bootstrap",
+        args.bootstrap,
+        rotorlab::limits::MAX_BOOTSTRAP_SAMPLES,
+        "beyond ~10 000 samples the 95 % percentiles no longer move",
+    )?;
+    let bytes = read_bounded(path)?;
+    let db = Database::read(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     let max_over = |b: usize, f: &dyn Fn(&rotorlab::database::BearingRecord) -> f64| {
         db.cells()
             .filter(|(_, _, s)| s.is_valid(b))
@@ -204,7 +227,7 @@ fn print_info(i: &DbInfo) {
             b.name, b.valid_entries
         );
     }
-    println!("λ for M_r        {}", i.lambda_m_r);
+    println!("λ for M_r        {}", rotorlab::limits::Show(i.lambda_m_r));
     match (&i.lambda_rms, &i.lambda_rms_error) {
         (Some(l), _) => println!(
             "λ_RMS            {:.4} (95 % CI {:.4}–{:.4}; {}-sample cluster bootstrap over {} states, {} pairs, seed {:#x})",

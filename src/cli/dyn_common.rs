@@ -5,13 +5,13 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use rotorlab::database::LookupTable;
+use rotorlab::database::{check_model, LookupTable};
+use rotorlab::limits::MAX_MODES;
 use rotorlab::dynamics::{
-    linspace, session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel,
+    session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel,
     LiveSource, TableSource,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
-use rotorlab::rotor::RotorModel;
 
 /// Model, source and solver options.
 #[derive(Args, Debug, Clone)]
@@ -36,23 +36,23 @@ pub struct DynArgs {
     /// Branches tracked (the lowest modes at the first speed).
     #[arg(long, value_name = "N", default_value_t = 8)]
     pub branches: usize,
+    /// Use a --db whose rig fingerprint differs from the model's (for experts: e.g. a model
+    /// file edited in a way that does not change the bearings). Bearing names must still match.
+    #[arg(long)]
+    pub ignore_fingerprint: bool,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
 }
 
-/// Parses START:STOP:COUNT into COUNT equally spaced values.
+/// Parses `--loads`/`--speeds` START:STOP:COUNT into COUNT equally spaced values, checked
+/// before allocation (see [`super::args::parse_range`]).
 pub fn parse_range(what: &str, spec: &str) -> Result<Vec<f64>, String> {
-    let bad =
-        || format!("--{what} must look like START:STOP:COUNT (e.g. 1000:8000:141), got `{spec}`");
-    let parts: Vec<&str> = spec.split(':').collect();
-    if parts.len() != 3 {
-        return Err(bad());
+    use super::args::Quantity;
+    match what {
+        "loads" => super::args::parse_range(what, spec, Quantity::Load, "0:30:31"),
+        _ => super::args::parse_range(what, spec, Quantity::Speed, "1000:8000:141"),
     }
-    let a: f64 = parts[0].trim().parse().map_err(|_| bad())?;
-    let b: f64 = parts[1].trim().parse().map_err(|_| bad())?;
-    let n: usize = parts[2].trim().parse().map_err(|_| bad())?;
-    linspace(a, b, n).map_err(|e| format!("--{what}: {e}"))
 }
 
 /// Everything a dynamic command needs.
@@ -74,23 +74,25 @@ pub struct Setup {
 impl Setup {
     /// Reads the model and database and builds the eigen-model.
     pub fn new(a: &DynArgs) -> Result<Self, String> {
-        let (model_name, rotor) = match &a.model {
-            Some(p) => {
-                let src = std::fs::read_to_string(p)
-                    .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-                let m =
-                    RotorModel::from_toml_str(&src).map_err(|e| format!("{}: {e}", p.display()))?;
-                (p.display().to_string(), m)
-            }
-            None => ("default rig".to_string(), RotorModel::default_rig()),
-        };
+        let rotor = super::args::read_model(a.model.as_deref())?;
+        let model_name = a
+            .model
+            .as_ref()
+            .map_or("default rig".to_string(), |p| p.display().to_string());
+        let hint = "the default is enough for the lowest modes";
+        super::args::count("cb-modes", a.cb_modes, MAX_MODES, hint)?;
+        super::args::count("branches", a.branches, MAX_MODES, hint)?;
         let rig = Rig::new(rotor, None).map_err(|e| e.to_string())?;
         let table = match &a.db {
-            Some(p) => Some(
-                crate::cli::db::read_database(p)?
-                    .lookup_table()
-                    .map_err(|e| format!("{}: {e}", p.display()))?,
-            ),
+            Some(p) => {
+                let db = crate::cli::db::read_database(p)?;
+                check_model(&db, &rig.model, a.ignore_fingerprint)
+                    .map_err(|e| format!("{}: {e}", p.display()))?;
+                Some(
+                    db.lookup_table()
+                        .map_err(|e| format!("{}: {e}", p.display()))?,
+                )
+            }
             None => None,
         };
         let (model, method) = if a.full {
@@ -124,6 +126,7 @@ impl Setup {
         load_n: f64,
         clamp: bool,
     ) -> Result<Box<dyn CoefficientSource + '_>, String> {
+        let load_n = super::args::load("load-n", load_n)?;
         Ok(match &self.table {
             Some(t) => Box::new(
                 TableSource::new(t, &self.rig.assembly, load_n, clamp)

@@ -7,8 +7,6 @@ use clap::Args;
 use serde::Serialize;
 
 use rotorlab::equilibrium::{NewtonOptions, PointOptions, Relaxation, Rig, DEFAULT_LAMBDA};
-use rotorlab::film::Grid;
-use rotorlab::rotor::RotorModel;
 
 /// Arguments of `rotorlab equilibrium`.
 #[derive(Args, Debug)]
@@ -89,23 +87,17 @@ fn fail(msg: impl std::fmt::Display) -> i32 {
 
 /// Runs the subcommand; returns the exit code.
 pub fn run(args: &EquilibriumArgs) -> i32 {
-    let model = match &args.model {
-        Some(path) => {
-            let text = match std::fs::read_to_string(path) {
-                Ok(t) => t,
-                Err(e) => return fail(format_args!("{}: {e}", path.display())),
-            };
-            match RotorModel::from_toml_str(&text) {
-                Ok(m) => m,
-                Err(e) => return fail(format_args!("{}: {e}", path.display())),
-            }
-        }
-        None => RotorModel::default_rig(),
-    };
-    let grid = match args.grid.as_deref().map(Grid::parse) {
-        None => None,
-        Some(Some(g)) => Some(g),
-        Some(None) => return fail("--grid must look like 72x15"),
+    let checked = (|| -> Result<_, String> {
+        let model = super::args::read_model(args.model.as_deref())?;
+        let grid = args.grid.as_deref().map(super::args::grid).transpose()?;
+        super::args::lambda(args.lambda)?;
+        super::args::load("load-n", args.load_n)?;
+        super::args::speed("speed-rpm", args.speed_rpm)?;
+        Ok((model, grid))
+    })();
+    let (model, grid) = match checked {
+        Ok(x) => x,
+        Err(e) => return fail(e),
     };
     let name = model.name.clone();
     let rig = match Rig::new(model, grid) {

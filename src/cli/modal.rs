@@ -7,7 +7,7 @@ use clap::Args;
 use serde::Serialize;
 
 use rotorlab::rotor::{
-    modal_analysis, Assembly, ModalMethod, RotorModel, SupportCoefficients, Whirl,
+    modal_analysis, Assembly, ModalMethod, SupportCoefficients, Whirl,
 };
 
 /// Arguments of `rotorlab modal`.
@@ -71,16 +71,8 @@ pub fn run(args: ModalArgs) -> i32 {
 }
 
 fn run_inner(args: &ModalArgs) -> Result<(), String> {
-    if !args.speed_rpm.is_finite() {
-        return Err(format!(
-            "--speed-rpm must be finite, got {}",
-            args.speed_rpm
-        ));
-    }
-    let src = std::fs::read_to_string(&args.model)
-        .map_err(|e| format!("cannot read {}: {e}", args.model.display()))?;
-    let model =
-        RotorModel::from_toml_str(&src).map_err(|e| format!("{}: {e}", args.model.display()))?;
+    super::args::speed("speed-rpm", args.speed_rpm)?;
+    let model = super::args::read_model(Some(args.model.as_path()))?;
     let asm = Assembly::new(&model).map_err(|e| e.to_string())?;
     let extra: Vec<SupportCoefficients> = match (asm.journals.is_empty(), args.journal_stiffness) {
         (true, _) => Vec::new(),
@@ -110,10 +102,15 @@ fn run_inner(args: &ModalArgs) -> Result<(), String> {
     let method = match args.reduced {
         None => ModalMethod::Full,
         Some(0) => return Err("--reduced needs at least 1 basis mode".into()),
-        Some(n) => ModalMethod::Reduced { n_basis: n },
+        Some(n) => ModalMethod::Reduced {
+            n_basis: super::args::count("reduced", n, rotorlab::limits::MAX_MODES, "")?,
+        },
     };
     let speed = args.speed_rpm * std::f64::consts::PI / 30.0;
-    let result = modal_analysis(&asm, speed, &extra, method).map_err(|e| e.to_string())?;
+    let result = modal_analysis(&asm, speed, &extra, method).map_err(|e| match e {
+        rotorlab::rotor::RotorError::SupportTooStiff { .. } => format!("--journal-stiffness: {e}"),
+        e => e.to_string(),
+    })?;
     let mut modes: Vec<ModeOut> = result
         .modes
         .iter()

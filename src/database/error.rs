@@ -132,7 +132,11 @@ pub enum DbError {
         bearing: Option<usize>,
     },
     /// The weighting coefficient λ of M_r (eq. 6) is not finite and positive.
-    #[error("λ for M_r must be finite and positive, got {0}")]
+    #[error(
+        "λ for M_r = {} must lie in (0, {}]",
+        crate::limits::show(*.0),
+        crate::limits::show(crate::limits::MAX_LAMBDA)
+    )]
     BadLambda(f64),
     /// A bearing name is empty, too long (> 255 bytes) or repeated, or there are no bearings.
     #[error("bad bearing names: {what}")]
@@ -145,6 +149,48 @@ pub enum DbError {
     DescriptionTooLong {
         /// Its length.
         len: usize,
+    },
+
+    /// A converged entry holds a physically impossible value (ε ∉ [0, 1), h_min ≤ 0, …).
+    #[error(
+        "impossible `{field}` = {} in converged cell (load {i_load}, speed {i_speed}), bearing {bearing}: must be {allowed}",
+        crate::limits::show(*.value)
+    )]
+    Unphysical {
+        /// The field's name as in the field table (e.g. `eps`, `h_min`).
+        field: String,
+        /// The value stored.
+        value: f64,
+        /// What it must be, in words.
+        allowed: &'static str,
+        /// Load index of the cell.
+        i_load: usize,
+        /// Speed index of the cell.
+        i_speed: usize,
+        /// Bearing index.
+        bearing: usize,
+    },
+    /// A header count beyond the limits of docs/limits.md (checked before allocating).
+    #[error("database too large: {0}")]
+    TooLarge(crate::limits::LimitError),
+    /// The database was built for another rig than the model it is used with.
+    #[error(
+        "the database was built for another rig (its fingerprint {database:016x}, the model's {model:016x}); \
+         build one for this model with `rotorlab build-db --model …`, or pass --ignore-fingerprint if you know they match"
+    )]
+    WrongRig {
+        /// Fingerprint stored in the database.
+        database: u64,
+        /// Fingerprint of the model.
+        model: u64,
+    },
+    /// The model's journal names are not the database's bearing names.
+    #[error("the database's bearings ({database}) are not the model's journals ({model})")]
+    BearingNamesDiffer {
+        /// The database's names, comma-separated.
+        database: String,
+        /// The model's journal names, comma-separated.
+        model: String,
     },
 
     // ---- building ----

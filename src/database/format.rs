@@ -29,6 +29,10 @@ pub const FORMAT_VERSION: u32 = 1;
 /// Size of the fixed header.
 const FIXED_HEADER: usize = 76;
 
+/// Largest field-table length a reader accepts (version 1 writes 20; later versions may add
+/// optional fields, which this reader skips).
+const MAX_FIELDS: usize = 1024;
+
 /// Element type of a field.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 pub enum FieldDtype {
@@ -411,6 +415,15 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             "{n_records} records, but shard {shard} of {n_loads} loads × {n_speeds} speeds holds {expected_records}"
         ));
     }
+    // Limits before anything is allocated (docs/limits.md).
+    super::check_dimensions(
+        n_loads.into(),
+        n_speeds.into(),
+        n_records.into(),
+        n_bearings.into(),
+    )?;
+    crate::limits::check_count("field count", n_fields.into(), MAX_FIELDS, "")
+        .map_err(DbError::TooLarge)?;
 
     let description = r.str(u64::from(description_len), "description")?;
     let mut bearing_names = Vec::new();
@@ -431,6 +444,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
     validate_axis(Axis::Speed, &speeds)?;
 
     let mut table = Vec::new();
+    let mut field_names = std::collections::HashSet::new();
     for k in 0..n_fields {
         let what = format!("field table entry {k}");
         let len = r.u8(&what)?;
@@ -449,7 +463,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             .ok_or_else(|| bad(format!("unknown type code {dtype_code}")))?;
         let scope = FieldScope::from_code(scope_code)
             .ok_or_else(|| bad(format!("unknown scope code {scope_code}")))?;
-        if table.iter().any(|f: &FieldDesc| f.name == name) {
+        if !field_names.insert(name.clone()) {
             return Err(bad("listed twice".into()));
         }
         table.push(FieldDesc {

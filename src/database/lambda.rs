@@ -88,18 +88,26 @@ pub fn lambda_rms(clusters: &[ClusterSums]) -> Result<f64, DbError> {
 /// λ_RMS and its `n_samples`-sample cluster-bootstrap 95 % percentile CI (module docs).
 ///
 /// A bootstrap sample whose drawn clusters all have q_r = 0 gives λ = +∞ (sorted last). Fails
-/// like [`lambda_rms`], or with [`DbError::BadCounts`] if `n_samples` is 0.
+/// like [`lambda_rms`], with [`DbError::BadCounts`] if `n_samples` is 0, or with
+/// [`DbError::TooLarge`] above [`crate::limits::MAX_BOOTSTRAP_SAMPLES`] (before allocating).
 pub fn lambda_rms_bootstrap(
     clusters: &[ClusterSums],
     n_samples: usize,
     seed: u64,
 ) -> Result<LambdaRms, DbError> {
-    let lambda = lambda_rms(clusters)?;
     if n_samples == 0 {
         return Err(DbError::BadCounts {
             what: "the bootstrap needs at least one sample".into(),
         });
     }
+    crate::limits::check_count(
+        "bootstrap samples",
+        n_samples as u128,
+        crate::limits::MAX_BOOTSTRAP_SAMPLES,
+        "beyond ~10 000 samples the 95 % percentiles no longer move",
+    )
+    .map_err(DbError::TooLarge)?;
+    let lambda = lambda_rms(clusters)?;
     let n = clusters.len();
     let mut rng = SplitMix64::new(seed);
     let mut samples: Vec<f64> = (0..n_samples)

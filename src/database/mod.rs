@@ -20,6 +20,7 @@
 pub mod build;
 mod error;
 mod format;
+mod identity;
 mod lambda;
 mod lookup;
 mod shard;
@@ -30,6 +31,7 @@ pub use lambda::{
     flexible_deformation_index, inclination_term, lambda_rms, lambda_rms_bootstrap, ClusterSums,
     LambdaRms, SplitMix64, DEFAULT_BOOTSTRAP_SAMPLES, DEFAULT_BOOTSTRAP_SEED,
 };
+pub use identity::check_model;
 pub use lookup::{Interpolated, LookupTable};
 pub use shard::{merge, Shard};
 
@@ -210,21 +212,23 @@ impl DatabaseMeta {
     }
 
     fn validate(&self) -> Result<(), DbError> {
-        if !(self.lambda.is_finite() && self.lambda > 0.0) {
+        if crate::limits::check_lambda("λ", self.lambda).is_err() {
             return Err(DbError::BadLambda(self.lambda));
         }
         let bad = |what: String| Err(DbError::BadBearingNames { what });
         if self.bearing_names.is_empty() {
             return bad("no bearings".into());
         }
-        if self.bearing_names.len() > u32::MAX as usize {
-            return bad("too many bearings".into());
-        }
+        check_bearing_count(self.bearing_names.len() as u64)?;
+        let mut seen = std::collections::HashSet::with_capacity(self.bearing_names.len());
         for (b, name) in self.bearing_names.iter().enumerate() {
-            if name.is_empty() || name.len() > 255 {
-                return bad(format!("name {b} must be 1–255 bytes"));
+            if name.is_empty() || name.len() > crate::limits::MAX_NAME_BYTES {
+                return bad(format!(
+                    "name {b} must be 1–{} bytes",
+                    crate::limits::MAX_NAME_BYTES
+                ));
             }
-            if self.bearing_names[..b].contains(name) {
+            if !seen.insert(name.as_str()) {
                 return bad(format!("`{name}` repeated"));
             }
         }
@@ -235,6 +239,42 @@ impl DatabaseMeta {
         }
         Ok(())
     }
+}
+
+/// [`DbError::TooLarge`] beyond [`crate::limits::MAX_SUPPORTS`] bearings.
+pub(crate) fn check_bearing_count(n: u64) -> Result<(), DbError> {
+    crate::limits::check_count(
+        "bearing count",
+        u128::from(n),
+        crate::limits::MAX_SUPPORTS,
+        "",
+    )
+    .map_err(DbError::TooLarge)
+}
+
+/// [`DbError::TooLarge`] if an axis, the cells or the (cell, bearing) entries of a database
+/// exceed docs/limits.md (checked before anything is allocated).
+pub(crate) fn check_dimensions(
+    n_loads: u64,
+    n_speeds: u64,
+    n_cells: u64,
+    n_bearings: u64,
+) -> Result<(), DbError> {
+    use crate::limits::{check_count, MAX_AXIS_POINTS, MAX_CELLS, MAX_DB_ENTRIES};
+    let hint = "split the build into several databases";
+    check_bearing_count(n_bearings)?;
+    check_count("load count", n_loads.into(), MAX_AXIS_POINTS, hint)
+        .and_then(|()| check_count("speed count", n_speeds.into(), MAX_AXIS_POINTS, hint))
+        .and_then(|()| check_count("cell count (loads × speeds)", n_cells.into(), MAX_CELLS, hint))
+        .and_then(|()| {
+            check_count(
+                "entry count (cells × bearings)",
+                u128::from(n_cells) * u128::from(n_bearings),
+                MAX_DB_ENTRIES,
+                hint,
+            )
+        })
+        .map_err(DbError::TooLarge)
 }
 
 /// The load × speed coefficient database (or one shard of it).
@@ -301,6 +341,12 @@ impl Database {
         let shard = Shard::new(shard.index, shard.count)?;
         shard.check_grid(speeds.len())?;
         let n = loads.len() * shard.n_columns(speeds.len());
+        check_dimensions(
+            loads.len() as u64,
+            speeds.len() as u64,
+            n as u64,
+            meta.bearing_names.len() as u64,
+        )?;
         let states = vec![StateRecord::unconverged(meta.bearing_names.len()); n];
         Ok(Database {
             meta,

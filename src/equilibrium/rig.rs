@@ -188,6 +188,8 @@ impl Rig {
                 "load {load_n} N and speed {speed_rpm} rpm must be finite, speed positive"
             )));
         }
+        crate::limits::check_lambda("λ", opts.lambda)
+            .map_err(|e| EquilibriumError::Model(e.to_string()))?;
         films.omega_rad_s = rpm_to_rad_s(speed_rpm);
         let gravity = self.model.gravity;
         let warm_u = warm.map(|w| DVector::from_column_slice(&w.journal_dofs));

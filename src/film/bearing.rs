@@ -213,6 +213,24 @@ impl Bearing {
                 reason: "must be smaller than the journal radius",
             });
         }
+        // Conditioning of the Reynolds matrix: its θ and z couplings scale as 1 and (D/L)²;
+        // outside [0.01, 100] one swamps the other in double precision (a diameter of 1e10 m
+        // with L = 15 mm made the matrix numerically indefinite).
+        let ld = self.length_m / self.diameter_m;
+        if !(1e-2..=1e2).contains(&ld) {
+            return Err(FilmError::InvalidParameter {
+                name: "length_m / diameter_m",
+                value: ld,
+                reason: "must lie in [0.01, 100] (plain journal bearings have L/D of 0.2 to 2)",
+            });
+        }
+        if self.clearance_m < 1e-6 * self.radius_m() {
+            return Err(FilmError::InvalidParameter {
+                name: "clearance_m / radius",
+                value: self.clearance_m / self.radius_m(),
+                reason: "must be at least 1e-6 (journal bearings have C/R of about 1e-3)",
+            });
+        }
         for groove in &self.grooves {
             if !groove.centre_rad.is_finite() {
                 return Err(FilmError::InvalidParameter {
@@ -231,6 +249,14 @@ impl Bearing {
                     reason: "must lie in (0, 2π)",
                 });
             }
+        }
+        let total: f64 = self.grooves.iter().map(|g| g.width_rad).sum();
+        if total >= 2.0 * PI {
+            return Err(FilmError::InvalidParameter {
+                name: "grooves (total width_rad)",
+                value: total,
+                reason: "must stay below 2π: grooves covering the whole circumference leave no film",
+            });
         }
         self.grid.validate()
     }

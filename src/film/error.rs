@@ -5,7 +5,7 @@
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum FilmError {
     /// A bearing or solver parameter is not finite or outside its admissible range.
-    #[error("invalid parameter {name} = {value}: {reason}")]
+    #[error("invalid parameter {name} = {}: {reason}", crate::limits::show(*.value))]
     InvalidParameter {
         /// Parameter name (with its unit).
         name: &'static str,

@@ -79,6 +79,22 @@ impl SupportCoefficients {
         }
     }
 
+    /// [`RotorError::SupportTooStiff`] if the largest |K_ij| exceeds
+    /// [`crate::limits::MAX_SUPPORT_STIFFNESS_RATIO`] × `shaft_scale` (see
+    /// [`Assembly::shaft_stiffness_scale`]); `what` names the support in the error.
+    pub fn check_stiffness(&self, shaft_scale: f64, what: &str) -> Result<(), RotorError> {
+        let stiffness = self.k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if stiffness > crate::limits::MAX_SUPPORT_STIFFNESS_RATIO * shaft_scale {
+            return Err(RotorError::SupportTooStiff {
+                what: what.to_string(),
+                node: self.node,
+                stiffness,
+                shaft: shaft_scale,
+            });
+        }
+        Ok(())
+    }
+
     /// Adds K and C into global matrices at the node's (x, y) DOFs.
     pub fn add_to(&self, k: &mut DMatrix<f64>, c: &mut DMatrix<f64>) {
         let idx = [dof(self.node, Dof::X), dof(self.node, Dof::Y)];
@@ -181,15 +197,17 @@ impl Assembly {
         let mut c_b = DMatrix::zeros(n, n);
         let mut journals = Vec::new();
         let mut linear_supports = Vec::new();
-        for s in &model.supports {
+        let shaft_scale = translational_scale(&k_s);
+        for (i, s) in model.supports.iter().enumerate() {
             match &s.kind {
                 SupportKind::Linear(l) => {
-                    SupportCoefficients {
+                    let sc = SupportCoefficients {
                         node: s.node,
                         k: Matrix2::new(l.k[0][0], l.k[0][1], l.k[1][0], l.k[1][1]),
                         c: Matrix2::new(l.c[0][0], l.c[0][1], l.c[1][0], l.c[1][1]),
-                    }
-                    .add_to(&mut k_b, &mut c_b);
+                    };
+                    sc.check_stiffness(shaft_scale, &format!("supports[{i}] (`{}`)", s.name))?;
+                    sc.add_to(&mut k_b, &mut c_b);
                     linear_supports.push(LinearSupportAt {
                         name: s.name.clone(),
                         node: s.node,
@@ -222,6 +240,12 @@ impl Assembly {
             journals,
             linear_supports,
         })
+    }
+
+    /// The shaft's own lateral stiffness scale: the largest diagonal entry of K_s at a
+    /// translational DOF (x or y), N/m — of the order 12 E I / ℓ³ of the stiffest element.
+    pub fn shaft_stiffness_scale(&self) -> f64 {
+        translational_scale(&self.k_s)
     }
 
     /// Number of nodes.
@@ -268,6 +292,10 @@ impl Assembly {
                     message: format!("non-finite coefficient at node {}", s.node),
                 });
             }
+            s.check_stiffness(
+                self.shaft_stiffness_scale(),
+                &format!("the support at node {}", s.node),
+            )?;
             s.add_to(&mut k, &mut c);
         }
         Ok((k, c))
@@ -565,6 +593,19 @@ impl Condensation {
 /// smallest above 1e-12 of the largest.
 fn pivots_ok(max: f64, min: f64) -> bool {
     max > 0.0 && min.is_finite() && min > 1e-12 * max
+}
+
+/// Largest diagonal entry of `k_s` at a translational DOF (x or y); 1 for an empty matrix.
+fn translational_scale(k_s: &DMatrix<f64>) -> f64 {
+    let n = k_s.nrows() / 4;
+    let s = (0..n)
+        .flat_map(|nd| [dof(nd, Dof::X), dof(nd, Dof::Y)])
+        .fold(0.0f64, |m, d| m.max(k_s[(d, d)].abs()));
+    if s > 0.0 {
+        s
+    } else {
+        1.0
+    }
 }
 
 /// Solves the static problem K q = f (eq. 3 with linear supports) for a supported rotor.

@@ -91,6 +91,26 @@ pub enum RotorError {
     /// rigid-body freedom).
     #[error("{0} is singular (the structure has rigid-body freedom: add supports)")]
     Singular(String),
+    /// A support so much stiffer than the shaft that the eigen-solve would lose the shaft's
+    /// bending modes to round-off (docs/limits.md, "Stiff supports").
+    #[error(
+        "{what} at node {node}: stiffness {} N/m is {}× the shaft's own lateral stiffness scale {} N/m, above the limit of {}×: the eigen-solve would lose the bending modes to round-off. Such a support acts as a rigid pin; give at most {} N/m, which already gives the pinned-support modes",
+        crate::limits::show(*.stiffness),
+        crate::limits::show(*.stiffness / *.shaft),
+        crate::limits::show(*.shaft),
+        crate::limits::show(crate::limits::MAX_SUPPORT_STIFFNESS_RATIO),
+        crate::limits::show(crate::limits::MAX_SUPPORT_STIFFNESS_RATIO * *.shaft)
+    )]
+    SupportTooStiff {
+        /// Which support (name or flag).
+        what: String,
+        /// Its node.
+        node: usize,
+        /// Largest |K_ij| of the support, N/m.
+        stiffness: f64,
+        /// The shaft's stiffness scale (largest translational diagonal of K_s), N/m.
+        shaft: f64,
+    },
     /// The eigen-solver failed to converge.
     #[error("eigen-solver did not converge ({0})")]
     EigenSolver(String),

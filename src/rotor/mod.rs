@@ -16,6 +16,7 @@ pub mod disk;
 pub mod eig;
 pub mod element;
 pub mod error;
+mod limits;
 pub mod modal;
 pub mod model;
 

@@ -293,6 +293,7 @@ impl RotorModel {
     /// Checks every physical rule of the format (see docs/model-format.md). Keys in the
     /// error are those of the TOML form (`shaft.elements[i]` for segments).
     pub fn validate(&self) -> Result<(), ModelError> {
+        super::limits::check_model_limits(self)?;
         if self.materials.is_empty() {
             return Err(ModelError::new(
                 "materials",
@@ -1041,6 +1042,7 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
         gravity: true,
         damping: StructuralDamping::None,
     };
+    super::limits::check_model_limits(&proto)?; // element count before meshing
     let node_z = proto.node_z();
 
     // Disks.
