@@ -568,8 +568,11 @@ fn cli_property(args: Vec<String>) -> Result<(), TestCaseError> {
         // In the user's terms: no internal state names, no 300-digit numbers.
         prop_assert!(!stderr.contains("journal state component"), "{args:?}: {stderr}");
         prop_assert!(!stderr.contains("positive definite"), "{args:?}: {stderr}");
+        // (A long digit string the user typed may be quoted back.)
         prop_assert!(
-            !stderr.split(|c: char| !c.is_ascii_digit()).any(|d| d.len() > 40),
+            !stderr
+                .split(|c: char| !c.is_ascii_digit())
+                .any(|d| d.len() > 40 && !args.iter().any(|a| a.contains(d))),
             "{args:?}: {stderr}"
         );
     }

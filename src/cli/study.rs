@@ -35,22 +35,9 @@ fn fail(msg: impl std::fmt::Display) -> i32 {
 }
 
 fn load_db(path: &Path, rig: &Rig) -> Result<Database, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let db = Database::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    let fp = rotorlab::database::build::model_fingerprint(&rig.model);
-    if db.meta().fingerprint != fp {
-        return Err(format!(
-            "{}: built for another rig (fingerprint {:016x}, default rig {fp:016x})",
-            path.display(),
-            db.meta().fingerprint
-        ));
-    }
-    if db.meta().bearing_names != rig.system.names {
-        return Err(format!(
-            "{}: bearing names differ from the rig's",
-            path.display()
-        ));
-    }
+    let db = super::db::read_database(path)?;
+    rotorlab::database::check_model(&db, &rig.model, false)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(db)
 }
 
