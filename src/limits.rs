@@ -77,10 +77,10 @@ pub const MAX_SPEED_RPM: f64 = 1e6;
 pub const MAX_LOAD_N: f64 = 1e9;
 
 /// Largest support stiffness relative to the shaft's own lateral stiffness scale E I / ℓ³ of
-/// its stiffest element (see [`crate::rotor`] and docs/limits.md): beyond it the assembled
-/// stiffness loses the shaft's modes to round-off (the double-precision eigen-solve keeps
-/// ~16 − log₁₀(ratio) digits of the bending stiffness).
-pub const MAX_SUPPORT_STIFFNESS_RATIO: f64 = 1e8;
+/// its stiffest element (docs/limits.md): on the default rig the modes reach the pinned-support
+/// limit (to 1e-6) at ~65× and the lowest bending pair turned into "0 Hz rigid body" modes at
+/// 6.5e4×; 1e3 leaves a factor 65 on both sides.
+pub const MAX_SUPPORT_STIFFNESS_RATIO: f64 = 1e3;
 
 /// A limit exceeded or a number outside its allowed range, in the user's terms.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -202,7 +202,7 @@ pub fn check_angle_deg(what: &str, deg: f64) -> Result<f64, LimitError> {
     if deg.is_finite() && deg.abs() <= 1e6 {
         Ok(deg)
     } else {
-        Err(out_of_range(what, deg, "finite degrees, |angle| ≤ 1e6", ""))
+        Err(out_of_range(what, deg, "[-1e6, 1e6] degrees", ""))
     }
 }
 
@@ -239,7 +239,7 @@ pub fn check_grooves(
     Ok(())
 }
 
-/// A number for a message or a table: `{}` when that is short (|v| in [10⁻⁴, 10⁹) or 0),
+/// A number for a message or a table: `{}` when that is short (|v| in [10⁻⁴, 10⁶) or 0),
 /// otherwise scientific with up to 6 significant digits. Never prints 300 digits.
 pub fn show(v: f64) -> String {
     Show(v).to_string()
@@ -253,7 +253,7 @@ impl fmt::Display for Show {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let v = self.0;
         let a = v.abs();
-        if !v.is_finite() || v == 0.0 || (1e-4..1e9).contains(&a) {
+        if !v.is_finite() || v == 0.0 || (1e-4..1e6).contains(&a) {
             let plain = format!("{v}");
             if plain.len() <= 16 {
                 return f.write_str(&plain);
@@ -279,6 +279,7 @@ mod tests {
         assert_eq!(show(1.5), "1.5");
         assert_eq!(show(0.0), "0");
         assert_eq!(show(4000.0), "4000");
+        assert_eq!(show(1e6), "1e6");
         assert_eq!(show(f64::NAN), "NaN");
         assert_eq!(show(f64::INFINITY), "inf");
         assert!(show(f64::MAX).len() < 16);
@@ -288,10 +289,18 @@ mod tests {
     #[test]
     fn limit_errors_name_the_flag_the_value_and_the_range() {
         let e = check_lambda("--lambda", 0.0).unwrap_err().to_string();
-        assert!(e.contains("--lambda") && e.contains("= 0") && e.contains("(0, 1e6]"), "{e}");
-        let e = check_count("--speeds COUNT", 4_000_000_000, MAX_AXIS_POINTS, "use fewer")
-            .unwrap_err()
-            .to_string();
+        assert!(
+            e.contains("--lambda") && e.contains("= 0") && e.contains("(0, 1e6]"),
+            "{e}"
+        );
+        let e = check_count(
+            "--speeds COUNT",
+            4_000_000_000,
+            MAX_AXIS_POINTS,
+            "use fewer",
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("4000000000") && e.contains("10000"), "{e}");
         assert!(check_lambda("λ", f64::NAN).is_err());
         assert!(check_lambda("λ", 1e308).is_err());

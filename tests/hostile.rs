@@ -119,7 +119,13 @@ enum Mutation {
 }
 
 fn mutation() -> impl Strategy<Value = Mutation> {
-    let huge = prop_oneof![Just(u32::MAX), Just(300_000u32), Just(0u32), 0..40u32, any::<u32>()];
+    let huge = prop_oneof![
+        Just(u32::MAX),
+        Just(300_000u32),
+        Just(0u32),
+        0..40u32,
+        any::<u32>()
+    ];
     prop_oneof![
         2 => Just(Mutation::None),
         4 => (0..8usize, huge).prop_map(|(k, v)| Mutation::Count(k, v)),
@@ -132,7 +138,7 @@ fn mutation() -> impl Strategy<Value = Mutation> {
 
 /// Rewrites the declared total length and the CRC so that the decoder gets past the
 /// envelope to the structural checks (a hostile file has a valid CRC).
-fn reseal(bytes: &mut Vec<u8>) {
+fn reseal(bytes: &mut [u8]) {
     if bytes.len() < 24 {
         return;
     }
@@ -162,11 +168,22 @@ fn apply(mut bytes: Vec<u8>, m: &Mutation, seal: bool) -> Vec<u8> {
     bytes
 }
 
-type DbCase = (Vec<String>, usize, usize, Vec<(bool, [f64; 4])>, Mutation, bool);
+type DbCase = (
+    Vec<String>,
+    usize,
+    usize,
+    Vec<(bool, [f64; 4])>,
+    Mutation,
+    bool,
+);
 
 fn db_case() -> impl Strategy<Value = DbCase> {
     let names = prop::collection::vec(
-        prop_oneof![Just("J1".to_string()), Just("J2".to_string()), "[A-Z][0-9]{1,3}"],
+        prop_oneof![
+            Just("J1".to_string()),
+            Just("J2".to_string()),
+            "[A-Z][0-9]{1,3}"
+        ],
         1..5,
     );
     (names, 1..4usize, 1..4usize).prop_flat_map(|(names, nl, ns)| {
@@ -247,7 +264,7 @@ fn database_property(case: DbCase) -> Result<(), TestCaseError> {
 
 #[test]
 fn hostile_database_files_give_typed_errors_or_usable_databases() {
-    runner(cases(400))
+    runner(cases(2_000))
         .run(&db_case(), database_property)
         .unwrap();
 }
@@ -273,7 +290,10 @@ fn a_database_with_300000_bearing_names_is_refused_quickly() {
     let t0 = Instant::now();
     let err = Database::read(&out).unwrap_err().to_string();
     assert!(t0.elapsed() < Duration::from_secs(1), "{:?}", t0.elapsed());
-    assert!(err.contains("bearing count") && err.contains("300000"), "{err}");
+    assert!(
+        err.contains("bearing count") && err.contains("300000"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -297,7 +317,10 @@ fn impossible_converged_entries_are_refused_by_the_reader() {
     // The structural decoder is bit-exact; the reader for outside files refuses.
     assert!(Database::from_bytes(&bytes).is_ok());
     let err = Database::read(&bytes).unwrap_err().to_string();
-    assert!(err.contains("eps") && err.contains("1.2") && err.contains("[0, 1)"), "{err}");
+    assert!(
+        err.contains("eps") && err.contains("1.2") && err.contains("[0, 1)"),
+        "{err}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------
@@ -313,8 +336,18 @@ struct Seg {
 
 #[derive(Clone, Debug)]
 enum Sup {
-    Linear { name: String, z: f64, k: f64 },
-    Journal { name: String, z: f64, d: f64, c: f64, grooves: Vec<(f64, f64)> },
+    Linear {
+        name: String,
+        z: f64,
+        k: f64,
+    },
+    Journal {
+        name: String,
+        z: f64,
+        d: f64,
+        c: f64,
+        grooves: Vec<(f64, f64)>,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -330,7 +363,11 @@ fn toml_f64(v: f64) -> String {
     if v.is_nan() {
         "nan".into()
     } else if v.is_infinite() {
-        if v > 0.0 { "inf".into() } else { "-inf".into() }
+        if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        }
     } else {
         format!("{v:e}")
     }
@@ -338,7 +375,9 @@ fn toml_f64(v: f64) -> String {
 
 impl ModelCase {
     fn to_toml(&self) -> String {
-        let mut s = String::from("name = \"fuzz\"\ngravity = true\n[materials.steel]\nE = 211e9\nnu = 0.3\nrho = 7810\n");
+        let mut s = String::from(
+            "name = \"fuzz\"\ngravity = true\n[materials.steel]\nE = 211e9\nnu = 0.3\nrho = 7810\n",
+        );
         for g in &self.segs {
             s += &format!(
                 "[[shaft.elements]]\nlength = {}\nod = {}\nmaterial = \"steel\"\nn = {}\n",
@@ -402,7 +441,10 @@ fn model_case() -> impl Strategy<Value = ModelCase> {
     let z = prop_oneof![4 => 0.0..0.6f64, 1 => hostile_f64()].boxed();
     let k = prop_oneof![3 => 1e6..1e9f64, 1 => Just(1e16), 1 => Just(1e300), 1 => hostile_f64()]
         .boxed();
-    let groove = (around(90.0), prop_oneof![around(20.0), Just(360.0), Just(200.0)]);
+    let groove = (
+        around(90.0),
+        prop_oneof![around(20.0), Just(360.0), Just(200.0)],
+    );
     let sup = prop_oneof![
         (name(), z.clone(), k.clone()).prop_map(|(name, z, k)| Sup::Linear { name, z, k }),
         (
@@ -412,7 +454,13 @@ fn model_case() -> impl Strategy<Value = ModelCase> {
             around(55e-6),
             prop::collection::vec(groove, 0..3)
         )
-            .prop_map(|(name, z, d, c, grooves)| Sup::Journal { name, z, d, c, grooves }),
+            .prop_map(|(name, z, d, c, grooves)| Sup::Journal {
+                name,
+                z,
+                d,
+                c,
+                grooves
+            }),
     ];
     (
         prop::collection::vec(seg, 1..4),
@@ -453,7 +501,12 @@ fn model_property(case: ModelCase) -> Result<(), TestCaseError> {
         .iter()
         .map(|j| SupportCoefficients::isotropic(j.node, case.extra_k, 100.0))
         .collect();
-    match modal_analysis(&asm, case.speed, &extra, ModalMethod::Reduced { n_basis: 12 }) {
+    match modal_analysis(
+        &asm,
+        case.speed,
+        &extra,
+        ModalMethod::Reduced { n_basis: 12 },
+    ) {
         Ok(m) => {
             for mode in &m.modes {
                 prop_assert!(
@@ -469,7 +522,7 @@ fn model_property(case: ModelCase) -> Result<(), TestCaseError> {
 
 #[test]
 fn hostile_models_give_typed_errors_or_finite_modes() {
-    runner(cases(300))
+    runner(cases(1_000))
         .run(&model_case(), model_property)
         .unwrap();
 }
@@ -505,28 +558,51 @@ fn cli_args() -> impl Strategy<Value = Vec<String>> {
     prop_oneof![
         (num_text(), num_text(), num_text(), num_text(), num_text()).prop_map(
             move |(d, c, s, e, a)| {
-                let mut x = v(&["bearing", "--length-m", "0.015", "--viscosity-pa-s", "0.025"]);
+                let mut x = v(&[
+                    "bearing",
+                    "--length-m",
+                    "0.015",
+                    "--viscosity-pa-s",
+                    "0.025",
+                ]);
                 x.extend(["--diameter-m".into(), d, "--clearance-m".into(), c]);
                 x.extend(["--speed-rpm".into(), s, "--eps".into(), e]);
                 x.extend(["--attitude-deg".into(), a, "--grid".into(), "24x5".into()]);
                 x
             }
         ),
-        (num_text(), num_text(), prop::collection::vec("[0-9]{1,3}:[0-9]{1,3}", 0..3)).prop_map(
-            move |(w, s, grooves)| {
+        (
+            num_text(),
+            num_text(),
+            prop::collection::vec("[0-9]{1,3}:[0-9]{1,3}", 0..3)
+        )
+            .prop_map(move |(w, s, grooves)| {
                 let mut x = v(&["bearing", "--diameter-m", "0.025", "--length-m", "0.015"]);
-                x.extend(v(&["--clearance-m", "55e-6", "--viscosity-pa-s", "0.025", "--grid", "24x5"]));
+                x.extend(v(&[
+                    "--clearance-m",
+                    "55e-6",
+                    "--viscosity-pa-s",
+                    "0.025",
+                    "--grid",
+                    "24x5",
+                ]));
                 x.extend(["--load-n".into(), w, "--load-angle-deg".into(), "90".into()]);
                 x.extend(["--speed-rpm".into(), s]);
                 for g in grooves {
                     x.extend(["--groove".into(), g]);
                 }
                 x
-            }
-        ),
+            }),
         (num_text(), num_text(), num_text()).prop_map(move |(f, s, l)| {
             let mut x = v(&["equilibrium", "--grid", "24x5"]);
-            x.extend(["--load-n".into(), f, "--speed-rpm".into(), s, "--lambda".into(), l]);
+            x.extend([
+                "--load-n".into(),
+                f,
+                "--speed-rpm".into(),
+                s,
+                "--lambda".into(),
+                l,
+            ]);
             x
         }),
         (range_text(), num_text()).prop_map(move |(r, f)| {
@@ -535,8 +611,21 @@ fn cli_args() -> impl Strategy<Value = Vec<String>> {
             x
         }),
         (range_text(), range_text(), num_text()).prop_map(move |(l, s, lam)| {
-            let mut x = v(&["build-db", "--out", "/nonexistent-dir/x.rldb", "--grid", "24x5"]);
-            x.extend(["--loads".into(), l, "--speeds".into(), s, "--lambda".into(), lam]);
+            let mut x = v(&[
+                "build-db",
+                "--out",
+                "/nonexistent-dir/x.rldb",
+                "--grid",
+                "24x5",
+            ]);
+            x.extend([
+                "--loads".into(),
+                l,
+                "--speeds".into(),
+                s,
+                "--lambda".into(),
+                lam,
+            ]);
             x
         }),
         num_text().prop_map(move |n| {
@@ -566,7 +655,10 @@ fn cli_property(args: Vec<String>) -> Result<(), TestCaseError> {
     } else {
         prop_assert!(!stderr.trim().is_empty(), "{args:?}");
         // In the user's terms: no internal state names, no 300-digit numbers.
-        prop_assert!(!stderr.contains("journal state component"), "{args:?}: {stderr}");
+        prop_assert!(
+            !stderr.contains("journal state component"),
+            "{args:?}: {stderr}"
+        );
         prop_assert!(!stderr.contains("positive definite"), "{args:?}: {stderr}");
         // (A long digit string the user typed may be quoted back.)
         prop_assert!(
@@ -581,7 +673,7 @@ fn cli_property(args: Vec<String>) -> Result<(), TestCaseError> {
 
 #[test]
 fn hostile_cli_arguments_give_clear_errors_or_finite_output() {
-    runner(cases(120).min(CLI_CASES_MAX))
+    runner(cases(200).min(CLI_CASES_MAX))
         .run(&cli_args(), cli_property)
         .unwrap();
 }

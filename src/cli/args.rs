@@ -145,11 +145,16 @@ mod tests {
 
     #[test]
     fn ranges_are_bounded_before_allocation() {
-        let e = parse_range("speeds", "1:2:4000000000", Quantity::Speed, "1000:8000:141")
-            .unwrap_err();
+        let e =
+            parse_range("speeds", "1:2:4000000000", Quantity::Speed, "1000:8000:141").unwrap_err();
         assert!(e.contains("--speeds COUNT") && e.contains("10000"), "{e}");
-        let e = parse_range("loads", "0:1:99999999999999999999999", Quantity::Load, "0:30:31")
-            .unwrap_err();
+        let e = parse_range(
+            "loads",
+            "0:1:99999999999999999999999",
+            Quantity::Load,
+            "0:30:31",
+        )
+        .unwrap_err();
         assert!(e.contains("exceeds the limit"), "{e}");
         assert!(parse_range("speeds", "1:inf:3", Quantity::Speed, "").is_err());
         assert!(parse_range("speeds", "5:1:3", Quantity::Speed, "").is_err());

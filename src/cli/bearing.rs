@@ -214,7 +214,10 @@ fn print_text(o: &Output) {
         o.force_n[0], o.force_n[1], o.load_n, o.moment_nm[0], o.moment_nm[1]
     );
     if let (Some(s), Some(psi)) = (o.sommerfeld, o.attitude_angle_deg) {
-        println!("Sommerfeld number {}, attitude angle to the load {psi:.3} deg", rotorlab::limits::Show(s));
+        println!(
+            "Sommerfeld number {}, attitude angle to the load {psi:.3} deg",
+            rotorlab::limits::Show(s)
+        );
     }
     println!(
         "p_max {:.6e} Pa at theta {:.2} deg, z {:.5} m; h_min {:.6e} m at theta {:.2} deg, z {:.5} m",

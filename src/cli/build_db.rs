@@ -81,9 +81,8 @@ fn build(args: &BuildDbArgs) -> Result<Option<Summary>, String> {
     if args.out.exists() {
         if args.skip_existing {
             let db = super::db::read_database(&args.out)?;
-            rotorlab::database::check_model(&db, &model, false).map_err(|e| {
-                format!("{}: {e}; remove it or use --force", args.out.display())
-            })?;
+            rotorlab::database::check_model(&db, &model, false)
+                .map_err(|e| format!("{}: {e}; remove it or use --force", args.out.display()))?;
             eprintln!("{} exists and decodes; skipped", args.out.display());
             return Ok(None);
         }

@@ -43,7 +43,7 @@ pub struct MergeDbArgs {
 /// Reads and decodes a database file; the error names the file.
 pub(crate) fn read_database(path: &Path) -> Result<Database, String> {
     let bytes = read_bounded(path)?;
-    Database::read(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+    Database::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Reads a database file, refusing files larger than the largest database the limits allow
@@ -135,6 +135,9 @@ struct DbInfo {
     lambda_m_r: f64,
     lambda_rms: Option<LambdaRms>,
     lambda_rms_error: Option<String>,
+    /// The first physically impossible converged entry (`Database::check_physical`), if any:
+    /// such a database is refused where it meets a model.
+    impossible_entry: Option<String>,
 }
 
 fn info(path: &Path, args: &DbInfoArgs) -> Result<DbInfo, String> {
@@ -145,7 +148,7 @@ fn info(path: &Path, args: &DbInfoArgs) -> Result<DbInfo, String> {
         "beyond ~10 000 samples the 95 % percentiles no longer move",
     )?;
     let bytes = read_bounded(path)?;
-    let db = Database::read(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    let db = Database::from_bytes(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
     let max_over = |b: usize, f: &dyn Fn(&rotorlab::database::BearingRecord) -> f64| {
         db.cells()
             .filter(|(_, _, s)| s.is_valid(b))
@@ -184,6 +187,7 @@ fn info(path: &Path, args: &DbInfoArgs) -> Result<DbInfo, String> {
         lambda_m_r: db.meta().lambda,
         lambda_rms,
         lambda_rms_error,
+        impossible_entry: db.check_physical().err().map(|e| e.to_string()),
     })
 }
 
@@ -228,6 +232,9 @@ fn print_info(i: &DbInfo) {
         );
     }
     println!("λ for M_r        {}", rotorlab::limits::Show(i.lambda_m_r));
+    if let Some(e) = &i.impossible_entry {
+        println!("warning          {e}; commands that use it with a model refuse it");
+    }
     match (&i.lambda_rms, &i.lambda_rms_error) {
         (Some(l), _) => println!(
             "λ_RMS            {:.4} (95 % CI {:.4}–{:.4}; {}-sample cluster bootstrap over {} states, {} pairs, seed {:#x})",

@@ -6,12 +6,12 @@ use std::path::PathBuf;
 use clap::Args;
 
 use rotorlab::database::{check_model, LookupTable};
-use rotorlab::limits::MAX_MODES;
 use rotorlab::dynamics::{
-    session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel,
-    LiveSource, TableSource,
+    session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel, LiveSource,
+    TableSource,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
+use rotorlab::limits::MAX_MODES;
 
 /// Model, source and solver options.
 #[derive(Args, Debug, Clone)]

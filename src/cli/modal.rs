@@ -6,9 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use rotorlab::rotor::{
-    modal_analysis, Assembly, ModalMethod, SupportCoefficients, Whirl,
-};
+use rotorlab::rotor::{modal_analysis, Assembly, ModalMethod, SupportCoefficients, Whirl};
 
 /// Arguments of `rotorlab modal`.
 #[derive(Args, Debug)]

@@ -56,7 +56,8 @@ impl Database {
     }
 }
 
-/// Checks that `db` was built for `model`: the stored fingerprint is
+/// Checks that `db` can be used with `model`: its converged entries are physically possible
+/// ([`Database::check_physical`]), the stored fingerprint is
 /// [`super::build::model_fingerprint`] of the model ([`DbError::WrongRig`], skipped with
 /// `ignore_fingerprint`) and the bearing names are the model's journal-support names in
 /// order ([`DbError::BearingNamesDiffer`], never skipped: it decides which column feeds which
@@ -66,6 +67,7 @@ pub fn check_model(
     model: &RotorModel,
     ignore_fingerprint: bool,
 ) -> Result<(), DbError> {
+    db.check_physical()?;
     let fingerprint = super::build::model_fingerprint(model);
     if !ignore_fingerprint && db.meta().fingerprint != fingerprint {
         return Err(DbError::WrongRig {

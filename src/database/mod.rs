@@ -27,11 +27,11 @@ mod shard;
 
 pub use error::{Axis, DbError};
 pub use format::{FieldDesc, FieldDtype, FieldScope, FORMAT_VERSION, MAGIC};
+pub use identity::check_model;
 pub use lambda::{
     flexible_deformation_index, inclination_term, lambda_rms, lambda_rms_bootstrap, ClusterSums,
     LambdaRms, SplitMix64, DEFAULT_BOOTSTRAP_SAMPLES, DEFAULT_BOOTSTRAP_SEED,
 };
-pub use identity::check_model;
 pub use lookup::{Interpolated, LookupTable};
 pub use shard::{merge, Shard};
 
@@ -265,7 +265,14 @@ pub(crate) fn check_dimensions(
     check_bearing_count(n_bearings)?;
     check_count("load count", n_loads.into(), MAX_AXIS_POINTS, hint)
         .and_then(|()| check_count("speed count", n_speeds.into(), MAX_AXIS_POINTS, hint))
-        .and_then(|()| check_count("cell count (loads × speeds)", n_cells.into(), MAX_CELLS, hint))
+        .and_then(|()| {
+            check_count(
+                "cell count (loads × speeds)",
+                n_cells.into(),
+                MAX_CELLS,
+                hint,
+            )
+        })
         .and_then(|()| {
             check_count(
                 "entry count (cells × bearings)",

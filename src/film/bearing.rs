@@ -255,7 +255,8 @@ impl Bearing {
             return Err(FilmError::InvalidParameter {
                 name: "grooves (total width_rad)",
                 value: total,
-                reason: "must stay below 2π: grooves covering the whole circumference leave no film",
+                reason:
+                    "must stay below 2π: grooves covering the whole circumference leave no film",
             });
         }
         self.grid.validate()

@@ -292,10 +292,7 @@ impl Assembly {
                     message: format!("non-finite coefficient at node {}", s.node),
                 });
             }
-            s.check_stiffness(
-                self.shaft_stiffness_scale(),
-                &format!("the support at node {}", s.node),
-            )?;
+            s.check_stiffness(self.shaft_stiffness_scale(), "the support")?;
             s.add_to(&mut k, &mut c);
         }
         Ok((k, c))

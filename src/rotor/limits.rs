@@ -75,7 +75,9 @@ fn unique_names<'a>(
         if !seen.insert(name) {
             return Err(ModelError::new(
                 key,
-                format!("`{name}` is used by an earlier entry of [[{table}]]: names must be unique"),
+                format!(
+                    "`{name}` is used by an earlier entry of [[{table}]]: names must be unique"
+                ),
             ));
         }
     }
