@@ -17,10 +17,10 @@ use std::fmt;
 /// Largest number of shaft elements (sum of the subdivisions `n` of all shaft entries).
 ///
 /// Modal analysis works on dense matrices of 4 (elements + 1) DOF; the state-space eigen-solve
-/// is O(DOF³). At 400 elements (1 604 DOF) one full solve takes seconds and the matrices
-/// ~100 MB; at 10 000 elements the dense matrices alone are ~13 GB. Refine where it matters
-/// (the default rig converges with ~60 elements) rather than everywhere.
-pub const MAX_ELEMENTS: usize = 400;
+/// is O(DOF³). At 400 elements (1 604 DOF) one reduced solve took 13.6 s on the loaded 2-core
+/// machine (the fuzz harness's time bound), at 200 it is 8× less; at 1 500 a solve ran out of
+/// 4 GB after 39 s, at 10 000 the dense matrices alone are ~13 GB. The default rig has 36.
+pub const MAX_ELEMENTS: usize = 200;
 
 /// Largest number of supports (journal bearings and linear springs) in one model; also the
 /// largest number of bearings a database may name. A multi-support rig has a handful.
