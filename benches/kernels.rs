@@ -234,8 +234,9 @@ fn equilibrium_point(c: &mut Criterion) {
 /// (`database::build::solve_column`, serial), at the slowest (1000 rpm) and a mid speed;
 /// throughput in states/s.
 fn db_build_column(c: &mut Criterion) {
-    use rotorlab::database::build::{linspace, solve_column, BuildOptions};
+    use rotorlab::database::build::{solve_column, BuildOptions};
     use rotorlab::equilibrium::Rig;
+    use rotorlab::units::linspace;
     let rig = Rig::default_rig().expect("default rig");
     let loads = linspace(0.0, 30.0, 31);
     let opts = BuildOptions::default();
@@ -255,7 +256,8 @@ fn db_build_column(c: &mut Criterion) {
 /// 141 speeds 1000–8000 rpm on the session's Craig–Bampton model, including the critical
 /// speeds and the chart conversion; and a load continuation over 31 loads (71 speeds each).
 fn dynamics_kernels(c: &mut Criterion) {
-    use rotorlab::dynamics::{linspace, track_loads, Session, TableSource, TrackOptions};
+    use rotorlab::dynamics::{linspace, track_loads, TableSource, TrackOptions};
+    use rotorlab::view::Session;
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/default-rig.rldb");
     let bytes = std::fs::read(path).expect("www/data/default-rig.rldb");
     let session = Session::default_rig(&bytes).expect("session");

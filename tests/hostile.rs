@@ -301,7 +301,7 @@ fn impossible_converged_entries_are_refused_by_the_reader() {
     let meta = DatabaseMeta::new(7, vec!["J1".into()]);
     let mut db = Database::new(meta, vec![0.0], vec![1000.0]).unwrap();
     let mut r = record(false, [0.1, 0.3, 0.2, 0.5]);
-    r.eps = 1.2;
+    r.eccentricity = 1.2;
     db.set_state(
         0,
         0,

@@ -83,11 +83,7 @@ pub fn parse_range(flag: &str, spec: &str, q: Quantity, example: &str) -> Result
             "--{flag}: STOP must exceed START when COUNT > 1, got `{spec}`"
         ));
     }
-    Ok(rotorlab::database::build::linspace(
-        start,
-        stop,
-        count as usize,
-    ))
+    Ok(rotorlab::units::linspace(start, stop, count as usize))
 }
 
 /// `--lambda`: the library's λ check.

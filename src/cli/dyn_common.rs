@@ -7,11 +7,11 @@ use clap::Args;
 
 use rotorlab::database::{check_model, LookupTable};
 use rotorlab::dynamics::{
-    session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel, LiveSource,
-    TableSource,
+    BranchOptions, CampbellOptions, CoefficientSource, DynamicModel, LiveSource, TableSource,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
 use rotorlab::limits::MAX_MODES;
+use rotorlab::view::SESSION_CB_MODES;
 
 /// Model, source and solver options.
 #[derive(Args, Debug, Clone)]
@@ -113,7 +113,10 @@ impl Setup {
             model,
             table,
             options: CampbellOptions {
-                n_branches: a.branches.max(1),
+                branches: BranchOptions {
+                    n_branches: a.branches.max(1),
+                    ..BranchOptions::default()
+                },
                 ..CampbellOptions::default()
             },
             method,

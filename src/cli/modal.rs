@@ -104,7 +104,7 @@ fn run_inner(args: &ModalArgs) -> Result<(), String> {
             n_basis: super::args::count("reduced", n, rotorlab::limits::MAX_MODES, "")?,
         },
     };
-    let speed = args.speed_rpm * std::f64::consts::PI / 30.0;
+    let speed = rotorlab::units::rpm_to_rad_s(args.speed_rpm);
     let result = modal_analysis(&asm, speed, &extra, method).map_err(|e| match e {
         rotorlab::rotor::RotorError::SupportTooStiff { .. } => format!("--journal-stiffness: {e}"),
         e => e.to_string(),

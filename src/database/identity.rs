@@ -29,16 +29,26 @@ impl Database {
                     continue;
                 }
                 let rules: [(&str, f64, bool, &'static str); 5] = [
-                    ("eps", r.eps, (0.0..1.0).contains(&r.eps), "in [0, 1)"),
+                    (
+                        "eps",
+                        r.eccentricity,
+                        (0.0..1.0).contains(&r.eccentricity),
+                        "in [0, 1)",
+                    ),
                     (
                         "gamma",
-                        r.gamma,
-                        (0.0..std::f64::consts::FRAC_PI_2).contains(&r.gamma),
+                        r.inclination_rad,
+                        (0.0..std::f64::consts::FRAC_PI_2).contains(&r.inclination_rad),
                         "in [0, π/2) rad",
                     ),
                     ("m_r", r.m_r, r.m_r >= 0.0, "≥ 0"),
-                    ("p_max", r.p_max, r.p_max >= 0.0, "≥ 0 Pa"),
-                    ("h_min", r.h_min, r.h_min > 0.0, "> 0 m"),
+                    (
+                        "p_max",
+                        r.pressure_max_pa,
+                        r.pressure_max_pa >= 0.0,
+                        "≥ 0 Pa",
+                    ),
+                    ("h_min", r.film_min_m, r.film_min_m > 0.0, "> 0 m"),
                 ];
                 if let Some((field, value, _, allowed)) = rules.into_iter().find(|r| !r.2) {
                     return Err(DbError::Unphysical {

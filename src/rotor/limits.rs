@@ -8,13 +8,12 @@
 use std::collections::HashSet;
 
 use super::error::ModelError;
-use super::RotorModel;
+use super::{RotorModel, ShaftSegment};
 use crate::limits::{MAX_DISKS, MAX_ELEMENTS, MAX_MATERIALS, MAX_NAME_BYTES, MAX_SUPPORTS};
 
-/// Checks the counts, name lengths and name uniqueness of `model`. Keys in the error are
-/// those of the TOML form.
-pub(crate) fn check_model_limits(model: &RotorModel) -> Result<(), ModelError> {
-    let elements: u128 = model.segments.iter().map(|s| s.n as u128).sum();
+/// The shaft's element count (Σ n) against [`MAX_ELEMENTS`], before anything is meshed.
+pub(crate) fn check_elements(segments: &[ShaftSegment]) -> Result<(), ModelError> {
+    let elements: u128 = segments.iter().map(|s| s.n as u128).sum();
     if elements > MAX_ELEMENTS as u128 {
         return Err(ModelError::new(
             "shaft",
@@ -25,6 +24,13 @@ pub(crate) fn check_model_limits(model: &RotorModel) -> Result<(), ModelError> {
             ),
         ));
     }
+    Ok(())
+}
+
+/// Checks the counts, name lengths and name uniqueness of `model`. Keys in the error are
+/// those of the TOML form.
+pub(crate) fn check_model_limits(model: &RotorModel) -> Result<(), ModelError> {
+    check_elements(&model.segments)?;
     let count = |key: &str, n: usize, limit: usize| {
         if n > limit {
             Err(ModelError::new(

@@ -62,25 +62,11 @@ impl ChartData {
     }
 }
 
-/// Summary of a decoded database, for the page's status line.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DatabaseSummary {
-    /// Load axis: first, last, count.
-    pub loads: [f64; 3],
-    /// Speed axis: first, last, count (rpm).
-    pub speeds: [f64; 3],
-    /// Bearing names.
-    pub bearings: Vec<String>,
-    /// λ of the stored M_r.
-    pub lambda: f64,
-    /// Converged states / all states.
-    pub converged_fraction: f64,
-    /// The builder's description.
-    pub description: String,
-    /// λ_RMS = √(Σ ε² / Σ q_r²) over the valid entries: the λ for which both terms of M_r
-    /// weigh the same over the database (`None` if undefined, e.g. no inclination at all).
-    pub lambda_rms: Option<f64>,
-}
+pub use crate::view::DatabaseSummary;
+
+/// Bootstrap samples of the λ_RMS CI in the page's database summary (the page shows λ_RMS;
+/// fewer samples than the study's 1000 keep the page load quick).
+const PAGE_BOOTSTRAP_SAMPLES: usize = 200;
 
 /// Geometry of the default rig the sketch needs (from the model, not the solve).
 #[derive(Debug, Clone, PartialEq)]
@@ -208,16 +194,7 @@ impl Board {
     pub fn load_database(&mut self, bytes: &[u8]) -> Result<DatabaseSummary, DbError> {
         let db = Database::from_bytes(bytes)?;
         let table = db.lookup_table()?;
-        let (l, s) = (db.loads(), db.speeds());
-        let summary = DatabaseSummary {
-            loads: [l[0], l[l.len() - 1], l.len() as f64],
-            speeds: [s[0], s[s.len() - 1], s.len() as f64],
-            bearings: db.meta().bearing_names.clone(),
-            lambda: db.meta().lambda,
-            converged_fraction: db.converged_fraction(),
-            description: db.meta().description.clone(),
-            lambda_rms: crate::database::lambda_rms(&db.lambda_clusters()).ok(),
-        };
+        let summary = DatabaseSummary::new(&db, "data/default-rig.rldb", PAGE_BOOTSTRAP_SAMPLES);
         self.db_lambda = db.meta().lambda;
         self.table = Some(table);
         Ok(summary)
@@ -286,7 +263,7 @@ impl Board {
         if b.pressure_pa.len() != nt * nz {
             return None;
         }
-        let (scale, unit) = pressure_unit(b.p_max_pa);
+        let (scale, unit) = pressure_unit(b.pressure_max_pa);
         let theta_deg: Vec<f64> = (0..=nt).map(|i| 360.0 * i as f64 / nt as f64).collect();
         let z: Vec<f64> = (0..nz)
             .map(|j| (-0.5 + j as f64 / (nz - 1) as f64) * b.length_m * 1e3)
@@ -297,7 +274,7 @@ impl Board {
                 values.push(b.pressure_pa[(i % nt) * nz + j] * scale);
             }
         }
-        let h_um = b.h_min_m * 1e6;
+        let h_um = b.film_min_m * 1e6;
         Some(PressureMapData {
             title: format!("{} pressure field p(θ, z)", b.name),
             theta_deg,
@@ -309,8 +286,8 @@ impl Board {
             value_unit: unit.into(),
             p_max: None,
             h_min: Some(FieldMarker {
-                theta_deg: b.h_min_at[0],
-                z: b.h_min_at[1] * b.length_m * 1e3,
+                theta_deg: b.film_min_at[0],
+                z: b.film_min_at[1] * b.length_m * 1e3,
                 value: h_um,
                 label: format!("h_min = {} µm", fmt3(h_um)),
             }),
@@ -336,15 +313,15 @@ impl Board {
                     .collect(),
             })
             .collect();
-        let h_um = b.h_min_m * 1e6;
+        let h_um = b.film_min_m * 1e6;
         Some(FilmThicknessData {
             title: format!("{} film thickness h(θ)", b.name),
             theta_deg,
             h_label: "h (µm)".into(),
             stations,
             h_min: Some(FieldMarker {
-                theta_deg: b.h_min_at[0],
-                z: b.h_min_at[1],
+                theta_deg: b.film_min_at[0],
+                z: b.film_min_at[1],
                 value: h_um,
                 label: format!("h_min = {} µm", fmt3(h_um)),
             }),
@@ -442,7 +419,7 @@ impl Board {
     pub fn mr_chart(&self) -> LineChartData {
         let lambda = self.lambda;
         let (series, markers) = self.per_bearing(
-            |r| flexible_deformation_index(r.eps, r.q_r, lambda),
+            |r| flexible_deformation_index(r.eccentricity, r.q_r, lambda),
             |lb| lb.m_r(lambda),
         );
         LineChartData {
@@ -617,7 +594,7 @@ impl Board {
             label,
             value,
         };
-        let (scale, unit) = pressure_unit(b.p_max_pa);
+        let (scale, unit) = pressure_unit(b.pressure_max_pa);
         let mut out = vec![
             r("load", "end load F".into(), format!("{} N", fmt3(l.load_n))),
             r(
@@ -668,12 +645,12 @@ impl Board {
             r(
                 "p_max",
                 format!("{} p_max", b.name),
-                format!("{} {unit}", fmt3(b.p_max_pa * scale)),
+                format!("{} {unit}", fmt3(b.pressure_max_pa * scale)),
             ),
             r(
                 "h_min",
                 format!("{} h_min", b.name),
-                format!("{} µm", fmt3(b.h_min_m * 1e6)),
+                format!("{} µm", fmt3(b.film_min_m * 1e6)),
             ),
         ];
         for (a, d) in self.ratio_pairs() {
