@@ -192,7 +192,7 @@ impl Board {
     /// Decodes a database file (`data/default-rig.rldb`) and builds its lookup table.
     /// On error the previous table (if any) is kept.
     pub fn load_database(&mut self, bytes: &[u8]) -> Result<DatabaseSummary, DbError> {
-        let db = Database::from_bytes(bytes)?;
+        let db = Database::read(bytes)?;
         let table = db.lookup_table()?;
         let summary = DatabaseSummary::new(&db, "data/default-rig.rldb", PAGE_BOOTSTRAP_SAMPLES);
         self.db_lambda = db.meta().lambda;
