@@ -35,7 +35,12 @@ pub fn linspace(start: f64, stop: f64, n: usize) -> Vec<f64> {
 
 /// A range `start:stop:n` that [`checked_linspace`] refuses.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-#[error("{start}:{stop}:{n} needs finite ends, max > min and n ≥ 1")]
+#[error(
+    "{}:{}:{n} needs finite ends, max > min and 1 ≤ n ≤ {} (docs/limits.md)",
+    crate::limits::show(*.start),
+    crate::limits::show(*.stop),
+    crate::limits::MAX_AXIS_POINTS
+)]
 pub struct RangeError {
     /// First value.
     pub start: f64,
@@ -45,9 +50,14 @@ pub struct RangeError {
     pub n: usize,
 }
 
-/// [`linspace`] of an increasing sweep: finite ends, n ≥ 1 and, for n > 1, stop > start.
+/// [`linspace`] of an increasing sweep: finite ends, 1 ≤ n ≤ [`crate::limits::MAX_AXIS_POINTS`]
+/// (checked before allocating: the page's Campbell sweep) and, for n > 1, stop > start.
 pub fn checked_linspace(start: f64, stop: f64, n: usize) -> Result<Vec<f64>, RangeError> {
-    if !(start.is_finite() && stop.is_finite()) || n == 0 || (n > 1 && stop <= start) {
+    if !(start.is_finite() && stop.is_finite())
+        || n == 0
+        || n > crate::limits::MAX_AXIS_POINTS
+        || (n > 1 && stop <= start)
+    {
         return Err(RangeError { start, stop, n });
     }
     Ok(linspace(start, stop, n))

@@ -169,6 +169,8 @@ pub(super) fn node_z(ctx: &Ctx, segments: &[ShaftSegment]) -> Result<Vec<f64>, M
     for (i, s) in segments.iter().enumerate() {
         positive(&format!("shaft.elements[{i}].length"), s.length).map_err(|e| ctx.locate(e))?;
     }
+    // The element limit before meshing (the full check runs again in `validate`).
+    crate::rotor::limits::check_elements(segments)?;
     let mut z = Vec::with_capacity(1 + segments.iter().map(|s| s.n).sum::<usize>());
     let mut z0 = 0.0;
     z.push(0.0);

@@ -11,6 +11,7 @@ impl RotorModel {
     /// Checks every physical rule of the format (see docs/model-format.md). Keys in the
     /// error are those of the TOML form (`shaft.elements[i]` for segments).
     pub fn validate(&self) -> Result<(), ModelError> {
+        crate::rotor::limits::check_model_limits(self)?;
         if self.materials.is_empty() {
             return Err(ModelError::new(
                 "materials",
