@@ -19,6 +19,8 @@
 //!   drawing backends (SVG natively, an HTML canvas in the page).
 //! * [`study`] — the paper's §3 study on a rig: data for Figs. 8–15 and the Markdown
 //!   report with SVG figures (`rotorlab study`).
+//! * [`transient`] — the nonlinear transient of the rotor on its Reynolds films: journal
+//!   orbits, oil whirl limit cycles, spectra and run-up cascades.
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
@@ -31,6 +33,7 @@ pub mod film;
 pub mod plot;
 pub mod rotor;
 pub mod study;
+pub mod transient;
 pub mod web;
 /// Bench-only wasm exports (the criterion bench bodies, for scripts/bench-wasm).
 #[cfg(target_arch = "wasm32")]

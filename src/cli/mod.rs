@@ -11,6 +11,7 @@ mod equilibrium;
 mod modal;
 mod study;
 mod track;
+mod transient;
 mod unbalance;
 
 #[derive(Parser)]
@@ -46,6 +47,8 @@ enum Command {
     Track(track::TrackArgs),
     /// Unbalance response: amplitude and phase versus speed at chosen nodes.
     Unbalance(unbalance::UnbalanceArgs),
+    /// Nonlinear transient on the Reynolds films: journal orbits, spectrum, run-up cascade.
+    Transient(transient::TransientArgs),
     /// The paper's §3 study on the default rig: Markdown report with SVG figures.
     Study(study::StudyArgs),
 }
@@ -68,5 +71,6 @@ pub fn run() -> i32 {
         Command::Track(args) => track::run(&args),
         Command::Unbalance(args) => unbalance::run(&args),
         Command::Study(args) => study::run(&args),
+        Command::Transient(args) => transient::run(&args),
     }
 }

@@ -33,6 +33,7 @@ mod fonts;
 pub mod heatmap;
 pub mod lines;
 pub mod modes;
+pub mod orbit;
 pub mod rotor;
 pub mod svg;
 
@@ -50,6 +51,9 @@ pub use heatmap::{
 pub use lines::{draw_line_chart, LineChartData, PointMarker, Series, SeriesKind};
 pub use modes::{
     draw_mode_shapes, ModeBranch, ModeShapeCurve, ModeShapeData, ModeShapeLayout, ShaftMark,
+};
+pub use orbit::{
+    cascade_chart, draw_orbits, spectrum_chart, time_trace_chart, OrbitData, OrbitPanel,
 };
 pub use rotor::{
     draw_rotor_sketch, DiskSketch, JournalSketch, RotorSketchData, RotorSketchLayout, SketchPlanes,
