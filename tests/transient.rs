@@ -7,15 +7,14 @@
 //! discretisation error cancels, and the suite stays cheap.
 
 use rotorlab::dynamics::{
-    campbell, unbalance_response, CampbellOptions, DynamicModel, FixedSource, LiveSource,
-    Unbalance,
+    campbell, unbalance_response, CampbellOptions, DynamicModel, FixedSource, LiveSource, Unbalance,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
 use rotorlab::film::Grid;
 use rotorlab::rotor::{Assembly, LinearSupport, RotorModel, SupportCoefficients, SupportKind};
 use rotorlab::transient::{
-    orbit_radius, static_state, steady_run, synchronous_harmonic, IntegratorOptions, Kick,
-    RunOptions, Simulation, TransientError, TransientModel,
+    static_state, steady_run, synchronous_harmonic, IntegratorOptions, Kick, RunOptions,
+    Simulation, TransientError, TransientModel,
 };
 
 const GRID: Grid = Grid {
@@ -58,7 +57,11 @@ fn forces_only(revolutions: f64) -> RunOptions {
 
 /// Amplitude and phase (rad) of the synchronous x and y motion of every journal over the
 /// last `revs` revolutions of a run.
-fn journal_harmonics(run: &rotorlab::transient::SteadyRun, per_rev: usize, revs: usize) -> Vec<[(f64, f64); 2]> {
+fn journal_harmonics(
+    run: &rotorlab::transient::SteadyRun,
+    per_rev: usize,
+    revs: usize,
+) -> Vec<[(f64, f64); 2]> {
     let n = revs * per_rev;
     let t0 = run.trace.time_s[run.trace.len() - n];
     let omega_t0 = run.speed_rpm * std::f64::consts::TAU / 60.0 * t0;
@@ -87,7 +90,7 @@ fn a_small_unbalance_orbit_matches_the_linear_unbalance_response() {
     };
     let run = steady_run(&rig, speed, &opts, None, &mut |_| true).unwrap();
     let per_rev = opts.integrator.steps_per_revolution;
-    let got = journal_harmonics(&run, per_rev, 8);
+    let got = journal_harmonics(&run, per_rev, 16);
     // The linear response on the same equilibrium's coefficients (eq. 17, 2 × 2 K and C).
     let supports: Vec<SupportCoefficients> = run
         .equilibrium
@@ -156,7 +159,10 @@ fn zero_damping_speed(rig: &Rig, load_n: f64, speeds: &[f64]) -> f64 {
                 .fold(f64::INFINITY, f64::min)
         })
         .collect();
-    let k = zeta.iter().position(|&z| z < 0.0).expect("a threshold in range");
+    let k = zeta
+        .iter()
+        .position(|&z| z < 0.0)
+        .expect("a threshold in range");
     assert!(k > 0, "unstable from the first speed");
     let (z0, z1) = (zeta[k - 1], zeta[k]);
     speeds[k - 1] + (speeds[k] - speeds[k - 1]) * z0 / (z0 - z1)
@@ -204,7 +210,10 @@ fn a_kick_decays_one_step_below_the_campbell_threshold_and_grows_one_step_above(
             };
             let run = steady_run(&rig, speed, &opts, None, &mut |_| true).unwrap();
             let per_rev = opts.integrator.steps_per_revolution;
-            levels.push((whirl_level(&run, per_rev, 5, 15), whirl_level(&run, per_rev, 30, 40)));
+            levels.push((
+                whirl_level(&run, per_rev, 5, 15),
+                whirl_level(&run, per_rev, 30, 40),
+            ));
         }
         eprintln!(
             "threshold F = {load} N: Campbell zero damping {threshold:.0} rpm; whirl level \
@@ -219,52 +228,66 @@ fn a_kick_decays_one_step_below_the_campbell_threshold_and_grows_one_step_above(
 #[test]
 fn above_the_threshold_the_whirl_settles_into_a_bounded_sub_synchronous_limit_cycle() {
     let rig = rig();
-    let speed = 7500.0;
+    // F = 30 N: the Campbell threshold is 5019 rpm on this grid.
+    let speed = 5400.0;
     let opts = RunOptions {
-        kick: Some(KICK),
+        load_n: 30.0,
+        kick: Some(Kick {
+            impulse_n_s: 1e-2,
+            ..KICK
+        }),
         spectrum_revolutions: 16,
-        ..forces_only(120.0)
+        ..forces_only(100.0)
     };
     let run = steady_run(&rig, speed, &opts, None, &mut |_| true).unwrap();
     let per_rev = opts.integrator.steps_per_revolution;
     let ratio = run.dominant_order().unwrap();
     let h_min = run.h_min.iter().copied().fold(f64::INFINITY, f64::min);
-    let late = whirl_level(&run, per_rev, 104, 120);
-    let mid = whirl_level(&run, per_rev, 88, 104);
+    let early = whirl_level(&run, per_rev, 2, 6);
+    let mid = whirl_level(&run, per_rev, 68, 84);
+    let late = whirl_level(&run, per_rev, 84, 100);
     eprintln!(
-        "limit cycle at {speed} rpm, F = 0: dominant {ratio:.3}X, whirl level {mid:.3} → \
-         {late:.3} C, h_min/C {h_min:.3}"
+        "limit cycle at {speed} rpm, F = 30 N: dominant {ratio:.3}X, whirl level {early:.3} → \
+         {mid:.3} → {late:.3} C, h_min/C {h_min:.3}"
     );
     assert!(ratio > 0.2 && ratio < 0.6, "sub-synchronous: {ratio}");
     assert!(h_min > 0.0 && late < 1.0);
-    assert!((late - mid).abs() < 0.05 * late, "settled: {mid} → {late}");
+    assert!(late > 2.0 * early, "grew from the kick: {early} → {late}");
+    // Settled: the last two 16-revolution windows agree (measured to 1e-3).
+    assert!((late - mid).abs() < 0.02 * late, "settled: {mid} → {late}");
 }
 
 #[test]
 fn halving_the_time_step_changes_the_orbit_by_less_than_half_a_percent() {
     let rig = rig();
-    let mut radius = Vec::new();
+    let mut amplitude = Vec::new();
     for steps in [64, 128] {
         let mut opts = RunOptions {
             load_n: 10.0,
             unbalances: disk_unbalance(&rig, 2e-5),
-            ..forces_only(40.0)
+            ..forces_only(32.0)
         };
         opts.integrator.steps_per_revolution = steps;
         let run = steady_run(&rig, 2000.0, &opts, None, &mut |_| true).unwrap();
-        let j = &run.trace.journals;
-        radius.push(
-            j.iter()
-                .map(|j| orbit_radius(&j.x_m, &j.y_m, 8 * steps) / j.clearance_m)
+        let h = journal_harmonics(&run, steps, 16);
+        let c = run.trace.journals[0].clearance_m;
+        amplitude.push(
+            h.iter()
+                .flat_map(|j| [j[0].0 / c, j[1].0 / c])
                 .collect::<Vec<_>>(),
         );
     }
-    let worst = radius[0]
+    let worst = amplitude[0]
         .iter()
-        .zip(&radius[1])
+        .zip(&amplitude[1])
         .map(|(a, b)| (a - b).abs() / b)
         .fold(0.0, f64::max);
-    eprintln!("step halving: orbit radii /C {:?} → {:?}, worst change {:.4} %", radius[0], radius[1], 100.0 * worst);
+    eprintln!(
+        "step halving: 1X amplitudes /C {:.5?} → {:.5?}, worst change {:.4} %",
+        amplitude[0],
+        amplitude[1],
+        100.0 * worst
+    );
     assert!(worst < 5e-3, "{worst}");
 }
 
@@ -307,7 +330,9 @@ fn energy_is_conserved_on_linear_undamped_supports_without_gyroscopics() {
             .iter()
             .map(|e| (e - e0).abs() / e0)
             .fold(0.0, f64::max);
-        eprintln!("energy, α = {alpha}, gyroscopics {gyroscopics}: max |ΔE|/E₀ over 100 revs {drift:.3e}");
+        eprintln!(
+            "energy, α = {alpha}, gyroscopics {gyroscopics}: max |ΔE|/E₀ over 100 revs {drift:.3e}"
+        );
         if alpha == 0.0 {
             assert!(drift < 1e-9, "{drift:e}");
         } else {
@@ -333,7 +358,9 @@ fn a_huge_unbalance_ends_in_a_typed_film_contact_error_not_a_nan() {
             h_min,
             ..
         }) => {
-            eprintln!("contact: {journal} at t = {time_s:.4} s (rev {revolution:.2}), h_min/C {h_min:.3}");
+            eprintln!(
+                "contact: {journal} at t = {time_s:.4} s (rev {revolution:.2}), h_min/C {h_min:.3}"
+            );
             assert!(journal.starts_with('J') && time_s > 0.0 && revolution < 20.0);
             assert!(h_min.is_finite() && h_min <= 0.02);
         }

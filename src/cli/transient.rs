@@ -31,7 +31,12 @@ pub struct TransientArgs {
     #[arg(long, value_name = "FILE.toml")]
     model: Option<PathBuf>,
     /// End load F (N).
-    #[arg(long = "load-n", value_name = "F", allow_negative_numbers = true, default_value_t = 0.0)]
+    #[arg(
+        long = "load-n",
+        value_name = "F",
+        allow_negative_numbers = true,
+        default_value_t = 0.0
+    )]
     load_n: f64,
     /// Spin speed (rpm) of a single run.
     #[arg(long = "speed-rpm", value_name = "RPM", default_value_t = 3000.0)]
@@ -269,7 +274,10 @@ fn single(args: &TransientArgs, rig: &Rig, opts: &RunOptions, grid: Grid) -> Res
             spectra: &run.journal_spectra,
             trace: &run.trace,
         };
-        println!("{}", serde_json::to_string(&out).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string(&out).map_err(|e| e.to_string())?
+        );
         return Ok(());
     }
     if args.csv {
@@ -347,7 +355,8 @@ fn write_single_svgs(dir: &Path, run: &SteadyRun, opts: &RunOptions) -> Result<(
             })
             .collect(),
     };
-    let (svg, _) = render_svg(900, 900, |a| draw_orbits(a, &orbits, &style)).map_err(|e| e.to_string())?;
+    let (svg, _) =
+        render_svg(900, 900, |a| draw_orbits(a, &orbits, &style)).map_err(|e| e.to_string())?;
     write_svg(&dir.join("orbits.svg"), &svg)?;
     let series: Vec<(&str, &[f64])> = run
         .trace
@@ -362,14 +371,21 @@ fn write_single_svgs(dir: &Path, run: &SteadyRun, opts: &RunOptions) -> Result<(
         &series,
         1e6,
     );
-    let (svg, _) = render_svg(900, 500, |a| draw_line_chart(a, &trace, &style)).map_err(|e| e.to_string())?;
+    let (svg, _) =
+        render_svg(900, 500, |a| draw_line_chart(a, &trace, &style)).map_err(|e| e.to_string())?;
     write_svg(&dir.join("trace.svg"), &svg)?;
     let spectra: Vec<(&str, &[f64], &[f64])> = run
         .trace
         .journals
         .iter()
         .zip(&run.journal_spectra)
-        .map(|(j, s)| (j.name.as_str(), s.orders.as_slice(), s.amplitude_m.as_slice()))
+        .map(|(j, s)| {
+            (
+                j.name.as_str(),
+                s.orders.as_slice(),
+                s.amplitude_m.as_slice(),
+            )
+        })
         .collect();
     let peaks: Vec<(String, f64, f64)> = run
         .journal_spectra
@@ -378,13 +394,17 @@ fn write_single_svgs(dir: &Path, run: &SteadyRun, opts: &RunOptions) -> Result<(
         .map(|p| (format!("peak ({:+.2}X)", p.order), p.order, p.amplitude_m))
         .collect();
     let chart = spectrum_chart(
-        &format!("orbit spectrum, last {} revolutions", opts.spectrum_revolutions),
+        &format!(
+            "orbit spectrum, last {} revolutions",
+            opts.spectrum_revolutions
+        ),
         "whirl amplitude (µm)",
         &spectra,
         &peaks,
         1e6,
     );
-    let (svg, _) = render_svg(900, 500, |a| draw_line_chart(a, &chart, &style)).map_err(|e| e.to_string())?;
+    let (svg, _) =
+        render_svg(900, 500, |a| draw_line_chart(a, &chart, &style)).map_err(|e| e.to_string())?;
     write_svg(&dir.join("spectrum.svg"), &svg)
 }
 
@@ -415,7 +435,8 @@ fn cascade(
     let wall = t0.elapsed().as_secs_f64();
     let rows: Vec<CascadeRow> = rows.into_iter().collect::<Result<_, _>>()?;
     if let Some(dir) = &args.svg_dir {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         // The journal with the largest orbit anywhere in the run-up.
         let j = (0..rows[0].spectra.len())
             .max_by(|&a, &b| {
@@ -468,7 +489,10 @@ fn cascade(
             wall_s: wall,
             rows: &rows,
         };
-        println!("{}", serde_json::to_string(&out).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string(&out).map_err(|e| e.to_string())?
+        );
         return Ok(());
     }
     if args.csv {

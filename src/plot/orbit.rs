@@ -123,7 +123,11 @@ pub fn time_trace_chart(
             .iter()
             .map(|(label, v)| Series {
                 label: (*label).into(),
-                points: time_s.iter().zip(v.iter()).map(|(&t, &y)| (t, y * scale)).collect(),
+                points: time_s
+                    .iter()
+                    .zip(v.iter())
+                    .map(|(&t, &y)| (t, y * scale))
+                    .collect(),
                 kind: SeriesKind::Line,
             })
             .collect(),
@@ -150,7 +154,11 @@ pub fn spectrum_chart(
             .iter()
             .map(|(label, orders, amp)| Series {
                 label: (*label).into(),
-                points: orders.iter().zip(amp.iter()).map(|(&o, &a)| (o, a * scale)).collect(),
+                points: orders
+                    .iter()
+                    .zip(amp.iter())
+                    .map(|(&o, &a)| (o, a * scale))
+                    .collect(),
                 kind: SeriesKind::Line,
             })
             .collect(),
@@ -182,7 +190,12 @@ pub fn cascade_chart(
             points.push((f64::NAN, f64::NAN));
             base.push((f64::NAN, f64::NAN));
         }
-        points.extend(orders.iter().zip(amp.iter()).map(|(&o, &a)| (o, speed + a * rpm_per_unit)));
+        points.extend(
+            orders
+                .iter()
+                .zip(amp.iter())
+                .map(|(&o, &a)| (o, speed + a * rpm_per_unit)),
+        );
         if let (Some(&lo), Some(&hi)) = (orders.first(), orders.last()) {
             base.push((lo, *speed));
             base.push((hi, *speed));
@@ -220,7 +233,9 @@ mod tests {
         let panel = |k: usize| OrbitPanel {
             label: format!("J{k}"),
             x: (0..50).map(|i| 0.3 * (i as f64 * 0.2).cos()).collect(),
-            y: (0..50).map(|i| 0.5 + 0.3 * (i as f64 * 0.2).sin()).collect(),
+            y: (0..50)
+                .map(|i| 0.5 + 0.3 * (i as f64 * 0.2).sin())
+                .collect(),
         };
         let data = OrbitData {
             title: "orbit".into(),

@@ -62,7 +62,10 @@ impl IntegratorOptions {
             return Err(invalid("alpha", format!("{} not in [−1/3, 0]", self.alpha)));
         }
         if !(self.tolerance > 0.0 && self.tolerance < 1e-2) {
-            return Err(invalid("tolerance", format!("{} not in (0, 0.01)", self.tolerance)));
+            return Err(invalid(
+                "tolerance",
+                format!("{} not in (0, 0.01)", self.tolerance),
+            ));
         }
         if !(self.contact_h_min > 0.0 && self.contact_h_min < 0.5) {
             return Err(invalid(
@@ -152,10 +155,12 @@ impl Simulation {
     ) -> Result<Self, TransientError> {
         opts.validate()?;
         if !(speed_rpm.is_finite() && speed_rpm > 0.0) {
-            return Err(invalid("speed", format!("{speed_rpm} rpm must be positive")));
+            return Err(invalid(
+                "speed",
+                format!("{speed_rpm} rpm must be positive"),
+            ));
         }
-        if !model.journals.is_empty() && (speed_rpm - model.speed_rpm).abs() > 1e-9 * speed_rpm
-        {
+        if !model.journals.is_empty() && (speed_rpm - model.speed_rpm).abs() > 1e-9 * speed_rpm {
             return Err(invalid(
                 "speed",
                 format!(
@@ -266,7 +271,10 @@ impl Simulation {
         if !(kick.impulse_n_s.is_finite() && kick.direction_deg.is_finite()) {
             return Err(invalid("kick", "impulse and direction must be finite"));
         }
-        let (c, s) = (kick.direction_deg.to_radians().cos(), kick.direction_deg.to_radians().sin());
+        let (c, s) = (
+            kick.direction_deg.to_radians().cos(),
+            kick.direction_deg.to_radians().sin(),
+        );
         let mut p = DVector::zeros(self.model.size());
         let nodes: Vec<usize> = match kick.node {
             Some(n) if n < self.model.n_nodes() => vec![n],
@@ -402,7 +410,12 @@ impl Simulation {
                 self.counters.film_solves += 1;
                 (solver.solve(&state, self.omega).map_err(fail)?, None)
             };
-            let f = [sol.force_n[0], sol.force_n[1], sol.moment_nm[0], sol.moment_nm[1]];
+            let f = [
+                sol.force_n[0],
+                sol.force_n[1],
+                sol.moment_nm[0],
+                sol.moment_nm[1],
+            ];
             let mut df = DVector::zeros(4);
             for k in 0..used {
                 df[k] = f[k] - j.static_reaction[k];
@@ -459,10 +472,14 @@ impl Simulation {
         let mut r1 = &r0 + &v0 * h + &a0 * (0.5 * h * h);
         let mut lu = None;
         let mut since_tangent = 0;
+        // Newton's length scale: the clearance, or (no films) the motion's own size.
         let scale = if self.length_scale.is_finite() {
             self.length_scale
         } else {
-            self.model.max_displacement(&r0).max(1e-300)
+            self.model
+                .max_displacement(&r0)
+                .max(self.model.max_displacement(&r1))
+                .max(1e-300)
         };
         for _ in 0..self.opts.max_iterations {
             self.counters.iterations += 1;

@@ -123,7 +123,10 @@ pub fn steady_run(
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<SteadyRun, TransientError> {
     if !(opts.revolutions.is_finite() && opts.revolutions > 0.0) {
-        return Err(invalid("revolutions", format!("{} must be > 0", opts.revolutions)));
+        return Err(invalid(
+            "revolutions",
+            format!("{} must be > 0", opts.revolutions),
+        ));
     }
     let eq = static_state(rig, opts.load_n, speed_rpm, opts.film_moments, warm)?;
     let model = TransientModel::on_films(rig, &eq, opts.n_modes, opts.film_moments)?;
@@ -147,10 +150,22 @@ fn summarise(sim: &Simulation, equilibrium: EquilibriumState, opts: &RunOptions)
     SteadyRun {
         speed_rpm: speed,
         load_n: opts.load_n,
-        static_eccentricity: equilibrium.bearings.iter().map(|b| b.eccentricity).collect(),
+        static_eccentricity: equilibrium
+            .bearings
+            .iter()
+            .map(|b| b.eccentricity)
+            .collect(),
         equilibrium,
-        journal_spectra: trace.journals.iter().map(|j| spectrum(&j.x_m, &j.y_m)).collect(),
-        disk_spectra: trace.disks.iter().map(|d| spectrum(&d.x_m, &d.y_m)).collect(),
+        journal_spectra: trace
+            .journals
+            .iter()
+            .map(|j| spectrum(&j.x_m, &j.y_m))
+            .collect(),
+        disk_spectra: trace
+            .disks
+            .iter()
+            .map(|d| spectrum(&d.x_m, &d.y_m))
+            .collect(),
         h_min: trace
             .journals
             .iter()

@@ -128,9 +128,12 @@ fn find_peaks(orders: &[f64], a: &[f64], f1x_hz: f64) -> Vec<Peak> {
 }
 
 /// The synchronous harmonic X of a coordinate sampled `per_rev` times per revolution over
-/// its last whole revolutions: x(t) ≈ mean + |X| cos(Ωt + arg X), with t = 0 at the first
-/// sample of `times_s`' origin (the phase refers to absolute time via `omega_t0`, the spin
-/// angle Ω t of the first sample used).
+/// its last whole revolutions (at least two): x(t) ≈ mean + |X| cos(Ωt + arg X), where
+/// `omega_t0` is the spin angle Ω t of the first sample used. Hann-weighted,
+/// X = 2 Σ w_n x_n e^{−iΩt_n} / Σ w_n, which is exact for the 1X component over whole
+/// revolutions (the window's transform vanishes at 0 and 2X there) and suppresses leakage
+/// from other frequencies (a decaying free transient) by the window's side lobes.
+/// Returns (|X|, arg X in rad).
 pub fn synchronous_harmonic(x: &[f64], per_rev: usize, omega_t0: f64) -> (f64, f64) {
     let revs = x.len() / per_rev.max(1);
     let n = revs * per_rev;
@@ -138,13 +141,15 @@ pub fn synchronous_harmonic(x: &[f64], per_rev: usize, omega_t0: f64) -> (f64, f
         return (0.0, 0.0);
     }
     let x = &x[x.len() - n..];
-    let (mut re, mut im) = (0.0, 0.0);
+    let (mut re, mut im, mut wsum) = (0.0, 0.0, 0.0);
     for (i, v) in x.iter().enumerate() {
+        let w = 0.5 - 0.5 * (TAU * i as f64 / n as f64).cos();
         let ph = omega_t0 + TAU * i as f64 / per_rev as f64;
-        re += v * ph.cos();
-        im -= v * ph.sin();
+        re += w * v * ph.cos();
+        im -= w * v * ph.sin();
+        wsum += w;
     }
-    let (re, im) = (2.0 * re / n as f64, 2.0 * im / n as f64);
+    let (re, im) = (2.0 * re / wsum, 2.0 * im / wsum);
     (re.hypot(im), im.atan2(re))
 }
 
