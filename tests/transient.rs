@@ -145,7 +145,7 @@ fn zero_damping_speed(rig: &Rig, load_n: f64, speeds: &[f64]) -> f64 {
     let model = reduced(rig);
     let mut src = LiveSource::new(rig, load_n, PointOptions::default()).unwrap();
     let opts = CampbellOptions {
-        critical_speeds: false,
+        critical: None,
         ..CampbellOptions::default()
     };
     let c = campbell(&model, &mut src, speeds, &opts).unwrap();
@@ -155,7 +155,7 @@ fn zero_damping_speed(rig: &Rig, load_n: f64, speeds: &[f64]) -> f64 {
             c.branches
                 .iter()
                 .flat_map(|b| b.points.iter().filter(move |p| p.speed_rpm == s))
-                .map(|p| p.damping_ratio)
+                .map(|p| p.mode.damping_ratio)
                 .fold(f64::INFINITY, f64::min)
         })
         .collect();

@@ -3,7 +3,7 @@
 //! whirl direction and rigid-body flags; the mass-weighted cMAC of eq. 18.
 
 use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::assembly::{dof, Assembly, Dof, SupportCoefficients};
 use super::eig::{quadratic_eigen, quadratic_eigen_reduced, Complex64, QuadraticEigen};
@@ -26,7 +26,7 @@ pub const WHIRL_AMPLITUDE_FLOOR: f64 = 1e-3;
 pub const WHIRL_PLANAR_TOLERANCE: f64 = 1e-4;
 
 /// Whirl direction of a mode relative to the spin (+z, from +x towards +y).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Whirl {
     /// Every node orbits in the sense of rotation.
@@ -197,7 +197,7 @@ fn make_mode(
         (0.0, 0.0, Some(0.0))
     } else if lambda.im > 0.0 {
         (
-            lambda.im / (2.0 * std::f64::consts::PI),
+            crate::units::rad_s_to_hz(lambda.im),
             -lambda.re / lambda.norm(),
             Some(-2.0 * std::f64::consts::PI * lambda.re / lambda.im),
         )
@@ -210,7 +210,7 @@ fn make_mode(
         natural_frequency_hz: if rigid {
             0.0
         } else {
-            lambda.norm() / (2.0 * std::f64::consts::PI)
+            crate::units::rad_s_to_hz(lambda.norm())
         },
         damping_ratio,
         log_dec,

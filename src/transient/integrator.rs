@@ -179,7 +179,7 @@ impl Simulation {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let omega = speed_rpm * std::f64::consts::TAU / 60.0;
+        let omega = crate::units::rpm_to_rad_s(speed_rpm);
         let damping = if opts.gyroscopics {
             &model.damping + &model.gyroscopic * omega
         } else {
