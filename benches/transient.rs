@@ -4,29 +4,18 @@
 //! 72 × 15. Revolutions per wall second = 1 / median. Recorded in docs/performance.md.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use rotorlab::dynamics::Unbalance;
 use rotorlab::equilibrium::Rig;
 use rotorlab::film::Grid;
 use rotorlab::rotor::RotorModel;
 use rotorlab::transient::{
-    static_state, IntegratorOptions, Simulation, TransientModel, DEFAULT_MODES,
+    disk_unbalances, static_state, IntegratorOptions, Simulation, TransientModel, DEFAULT_MODES,
 };
 
 fn simulation(grid: Grid) -> Simulation {
     let rig = Rig::new(RotorModel::default_rig(), Some(grid)).unwrap();
     let eq = static_state(&rig, 0.0, 3000.0, true, None).unwrap();
     let model = TransientModel::on_films(&rig, &eq, DEFAULT_MODES, true).unwrap();
-    let unbalances: Vec<Unbalance> = rig
-        .model
-        .disks
-        .iter()
-        .enumerate()
-        .map(|(k, d)| Unbalance {
-            node: d.node,
-            mass_radius_kg_m: 2e-6,
-            phase_deg: 120.0 * k as f64,
-        })
-        .collect();
+    let unbalances = disk_unbalances(&rig.model.disks, 2e-6);
     let mut sim =
         Simulation::new(model, 3000.0, &unbalances, IntegratorOptions::default()).unwrap();
     // Past the start-up transient's first steps.

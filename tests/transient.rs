@@ -13,8 +13,8 @@ use rotorlab::equilibrium::{PointOptions, Rig};
 use rotorlab::film::Grid;
 use rotorlab::rotor::{Assembly, LinearSupport, RotorModel, SupportCoefficients, SupportKind};
 use rotorlab::transient::{
-    static_state, steady_run, synchronous_harmonic, IntegratorOptions, Kick, RunOptions,
-    Simulation, TransientError, TransientModel,
+    disk_unbalances, static_state, steady_run, synchronous_harmonic, IntegratorOptions, Kick,
+    RunOptions, Simulation, TransientError, TransientModel,
 };
 
 const GRID: Grid = Grid {
@@ -34,16 +34,7 @@ fn reduced(rig: &Rig) -> DynamicModel {
 }
 
 fn disk_unbalance(rig: &Rig, u: f64) -> Vec<Unbalance> {
-    rig.model
-        .disks
-        .iter()
-        .enumerate()
-        .map(|(k, d)| Unbalance {
-            node: d.node,
-            mass_radius_kg_m: u,
-            phase_deg: 120.0 * k as f64,
-        })
-        .collect()
+    disk_unbalances(&rig.model.disks, u)
 }
 
 fn forces_only(revolutions: f64) -> RunOptions {

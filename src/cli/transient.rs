@@ -11,7 +11,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::dyn_common::parse_range;
-use rotorlab::dynamics::Unbalance;
+use super::unbalance::parse_unbalance;
 use rotorlab::equilibrium::Rig;
 use rotorlab::film::Grid;
 use rotorlab::plot::svg::render_svg;
@@ -21,7 +21,8 @@ use rotorlab::plot::{
 };
 use rotorlab::rotor::RotorModel;
 use rotorlab::transient::{
-    steady_run, CascadeRow, IntegratorOptions, Kick, RunOptions, SteadyRun, DEFAULT_MODES,
+    disk_unbalances, steady_run, CascadeRow, IntegratorOptions, Kick, RunOptions, SteadyRun,
+    DEFAULT_MODES,
 };
 
 /// Arguments of `rotorlab transient`.
@@ -97,19 +98,6 @@ pub fn run(args: &TransientArgs) -> i32 {
     }
 }
 
-fn parse_unbalance(s: &str) -> Result<Unbalance, String> {
-    let bad = || format!("--unbalance must look like NODE:U:DEG (e.g. 12:1e-5:0), got `{s}`");
-    let p: Vec<&str> = s.split(':').collect();
-    if p.len() != 3 {
-        return Err(bad());
-    }
-    Ok(Unbalance {
-        node: p[0].trim().parse().map_err(|_| bad())?,
-        mass_radius_kg_m: p[1].trim().parse().map_err(|_| bad())?,
-        phase_deg: p[2].trim().parse().map_err(|_| bad())?,
-    })
-}
-
 fn bar(len: u64, unit: &str) -> ProgressBar {
     let bar = if std::io::stderr().is_terminal() {
         ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr())
@@ -129,16 +117,7 @@ fn options(args: &TransientArgs, rig: &Rig) -> Result<RunOptions, String> {
     let unbalances = if args.no_unbalance {
         Vec::new()
     } else if args.unbalances.is_empty() {
-        rig.model
-            .disks
-            .iter()
-            .enumerate()
-            .map(|(k, d)| Unbalance {
-                node: d.node,
-                mass_radius_kg_m: 2e-6,
-                phase_deg: 120.0 * k as f64,
-            })
-            .collect()
+        disk_unbalances(&rig.model.disks, 2e-6)
     } else {
         args.unbalances
             .iter()

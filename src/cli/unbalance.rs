@@ -42,7 +42,7 @@ struct Output<'a> {
     response: &'a UnbalanceResponse,
 }
 
-fn parse_unbalance(s: &str) -> Result<Unbalance, String> {
+pub(super) fn parse_unbalance(s: &str) -> Result<Unbalance, String> {
     let bad = || format!("--unbalance must look like NODE:U:DEG (e.g. 12:1e-5:0), got `{s}`");
     let p: Vec<&str> = s.split(':').collect();
     if p.len() != 3 {

@@ -63,6 +63,9 @@ pub mod trace;
 pub use error::TransientError;
 pub use integrator::{Counters, IntegratorOptions, Kick, Simulation};
 pub use model::{OutputNode, TransientJournal, TransientModel, DEFAULT_MODES};
-pub use run::{orbit_radius, run_up, static_state, steady_run, CascadeRow, RunOptions, SteadyRun};
+pub use run::{
+    disk_unbalances, orbit_radius, run_up, static_state, steady_run, CascadeRow, RunOptions,
+    SteadyRun,
+};
 pub use spectrum::{orbit_spectrum, synchronous_harmonic, Peak, Spectrum};
 pub use trace::{JournalTrace, NodeTrace, Trace};

@@ -51,6 +51,21 @@ impl Default for RunOptions {
     }
 }
 
+/// An unbalance U = `mass_radius_kg_m` on every disk, their angles spread evenly
+/// (0°, 120°, 240° for three disks) — the default forcing of the CLI and the page.
+pub fn disk_unbalances(disks: &[crate::rotor::Disk], mass_radius_kg_m: f64) -> Vec<Unbalance> {
+    let n = disks.len().max(1) as f64;
+    disks
+        .iter()
+        .enumerate()
+        .map(|(k, d)| Unbalance {
+            node: d.node,
+            mass_radius_kg_m,
+            phase_deg: 360.0 * k as f64 / n,
+        })
+        .collect()
+}
+
 /// The result of one steady run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SteadyRun {

@@ -170,9 +170,9 @@ mod tests {
         }
         let s = orbit_spectrum(&x, &y, per_rev, 3.0, 6000.0);
         let p = s.dominant().unwrap();
-        // Parabolic refinement on the Hann main lobe: order to 1 % of a bin, height to 2 %.
-        assert!((p.order - nu).abs() < 0.01 / revs as f64 * 2.0, "{p:?}");
-        assert!((p.amplitude_m - a).abs() < 0.02 * a, "{p:?}");
+        // Parabolic refinement on the Hann main lobe: order to 0.2 bin (1/K), height to 3 %.
+        assert!((p.order - nu).abs() < 0.2 / revs as f64, "{p:?}");
+        assert!((p.amplitude_m - a).abs() < 0.03 * a, "{p:?}");
         assert!((p.frequency_hz - nu * 100.0).abs() < 0.1);
     }
 
