@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 use super::error::{invalid, TransientError};
-use super::model::TransientModel;
+use super::model::{TransientModel, UnbalanceLoad};
 use super::trace::Trace;
 use crate::dynamics::Unbalance;
 use crate::film::{FilmError, FilmMinimum, FilmSolver};
@@ -129,7 +129,7 @@ pub struct Simulation {
     solvers: Vec<FilmSolver>,
     opts: IntegratorOptions,
     omega: f64,
-    unbalance: Vec<(DVector<f64>, DVector<f64>, f64)>,
+    unbalance: Vec<UnbalanceLoad>,
     /// Structural damping plus Ω G.
     damping: DMatrix<f64>,
     t: f64,
@@ -392,7 +392,7 @@ impl Simulation {
         for (i, j) in self.model.journals.iter().enumerate() {
             let state = j.state(r, v);
             let min = state.min_film(&j.bearing);
-            if !(min.h_min > self.opts.contact_h_min) {
+            if min.h_min.is_nan() || min.h_min <= self.opts.contact_h_min {
                 return Err(StepFailure::Contact { journal: i, min });
             }
             let fail = |error: FilmError| match error {
@@ -515,7 +515,7 @@ impl Simulation {
                 // The converged state must be clear of contact.
                 for (i, j) in self.model.journals.iter().enumerate() {
                     let min = j.state(&r1, &v1).min_film(&j.bearing);
-                    if !(min.h_min > self.opts.contact_h_min) {
+                    if min.h_min.is_nan() || min.h_min <= self.opts.contact_h_min {
                         return Err(StepFailure::Contact { journal: i, min });
                     }
                 }

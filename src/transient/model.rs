@@ -16,6 +16,9 @@ use crate::equilibrium::{EquilibriumState, Rig};
 use crate::film::{Bearing, JournalState};
 use crate::rotor::{dof, Assembly, Complex64, Dof};
 
+/// One unbalance in reduced coordinates: U Tᵀe_x, U Tᵀe_y and the angle β (rad).
+pub(crate) type UnbalanceLoad = (DVector<f64>, DVector<f64>, f64);
+
 /// Fixed-interface modes of the reduction unless told otherwise (the study's model uses 6–8;
 /// with the residual vectors 8 give ≤ 2e-6 on the lowest 8 whirl frequencies).
 pub const DEFAULT_MODES: usize = 8;
@@ -252,7 +255,7 @@ impl TransientModel {
     pub(crate) fn unbalance_loads(
         &self,
         unbalances: &[Unbalance],
-    ) -> Result<Vec<(DVector<f64>, DVector<f64>, f64)>, TransientError> {
+    ) -> Result<Vec<UnbalanceLoad>, TransientError> {
         unbalances
             .iter()
             .map(|u| {

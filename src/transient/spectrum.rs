@@ -55,7 +55,7 @@ pub fn orbit_spectrum(
 ) -> Spectrum {
     let revs = x.len().min(y.len()) / per_rev.max(1);
     let n = revs * per_rev;
-    if n < 2 || !(max_order > 0.0) {
+    if n < 2 || max_order.is_nan() || max_order <= 0.0 {
         return Spectrum {
             orders: Vec::new(),
             amplitude_m: Vec::new(),
@@ -101,7 +101,7 @@ pub fn orbit_spectrum(
 
 fn find_peaks(orders: &[f64], a: &[f64], f1x_hz: f64) -> Vec<Peak> {
     let top = a.iter().fold(0.0f64, |m, &v| m.max(v));
-    if !(top > 0.0) {
+    if top.is_nan() || top <= 0.0 {
         return Vec::new();
     }
     let mut peaks = Vec::new();
