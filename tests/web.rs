@@ -375,7 +375,9 @@ fn charts_decode_the_database_and_reject_corrupt_files() {
     let mut charts = web::Charts::new();
     assert!(!charts.has_database());
     let summary = charts.load_database(&bytes).unwrap();
-    assert_eq!(get(&summary, "converged_fraction").as_f64(), Some(1.0));
+    // every state converged: the one DatabaseSummary reports the counts (the page divides)
+    assert_eq!(get(&summary, "converged").as_f64(), Some(2.0));
+    assert_eq!(get(&summary, "states").as_f64(), Some(2.0));
     assert!(charts.has_database());
     let mut bad = bytes.clone();
     bad[bytes.len() - 3] ^= 0x55;

@@ -278,7 +278,11 @@ impl Charts {
     #[wasm_bindgen(js_name = loadDatabase)]
     pub fn load_database(&mut self, bytes: &[u8]) -> Result<JsValue, JsError> {
         let s = self.board.load_database(bytes)?;
-        Ok(serde_wasm_bindgen::to_value(&s)?)
+        // Through JSON: the summary carries the bootstrap seed, a u64 beyond 2^53, which
+        // serde-wasm-bindgen refuses; JSON.parse makes it an (inexact) number. The page reads
+        // only the grid, the state counts and λ_RMS.
+        let json = serde_json::to_string(&s).map_err(|e| JsError::new(&e.to_string()))?;
+        js_sys::JSON::parse(&json).map_err(|_| JsError::new("database summary: JSON.parse failed"))
     }
 
     /// Whether a database is loaded.
