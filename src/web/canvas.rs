@@ -237,6 +237,45 @@ fn hover_of(d: &Drawn, px: f64, py: f64) -> Option<HoverHit> {
 }
 
 /// The page's charts (main thread).
+
+/// What `loadDatabase` hands the page: the part of the [`crate::view::DatabaseSummary`] it
+/// shows. (The whole summary also carries the bootstrap seed, a u64 beyond JavaScript's safe
+/// integers, which serde-wasm-bindgen rightly refuses.)
+#[derive(serde::Serialize)]
+struct LoadedDatabase {
+    /// Loads × speeds.
+    grid: (usize, usize),
+    /// Converged states.
+    converged: usize,
+    /// All states.
+    states: usize,
+    /// λ_RMS with its bootstrap CI, if defined.
+    lambda: Option<LambdaCi>,
+}
+
+/// λ_RMS and its CI, for the page's status line.
+#[derive(serde::Serialize)]
+struct LambdaCi {
+    lambda: f64,
+    ci_low: f64,
+    ci_high: f64,
+}
+
+impl From<&crate::view::DatabaseSummary> for LoadedDatabase {
+    fn from(s: &crate::view::DatabaseSummary) -> Self {
+        LoadedDatabase {
+            grid: s.grid,
+            converged: s.converged,
+            states: s.states,
+            lambda: s.lambda.as_ref().map(|l| LambdaCi {
+                lambda: l.lambda,
+                ci_low: l.ci_low,
+                ci_high: l.ci_high,
+            }),
+        }
+    }
+}
+
 #[wasm_bindgen]
 pub struct Charts {
     board: Board,
@@ -272,17 +311,13 @@ impl Charts {
         }
     }
 
-    /// Decodes the database file; returns its summary (`crate::view::DatabaseSummary`:
-    /// `{grid, ranges, converged, states, lambda: {lambda, ci_low, ci_high, …}, …}`) or throws (missing/corrupt file: the page shows a
+    /// Decodes the database file; returns its summary (`{grid, converged, states, lambda:
+    /// {lambda, ci_low, ci_high} | null}`) or throws (missing/corrupt file: the page shows a
     /// banner and keeps drawing the live charts).
     #[wasm_bindgen(js_name = loadDatabase)]
     pub fn load_database(&mut self, bytes: &[u8]) -> Result<JsValue, JsError> {
         let s = self.board.load_database(bytes)?;
-        // Through JSON: the summary carries the bootstrap seed, a u64 beyond 2^53, which
-        // serde-wasm-bindgen refuses; JSON.parse makes it an (inexact) number. The page reads
-        // only the grid, the state counts and λ_RMS.
-        let json = serde_json::to_string(&s).map_err(|e| JsError::new(&e.to_string()))?;
-        js_sys::JSON::parse(&json).map_err(|_| JsError::new("database summary: JSON.parse failed"))
+        Ok(serde_wasm_bindgen::to_value(&LoadedDatabase::from(&s))?)
     }
 
     /// Whether a database is loaded.
