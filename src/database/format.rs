@@ -14,10 +14,10 @@
 //! ([`DbError::NonMonotonicAxis`] …) and the converged entries ([`DbError::NonFinite`]).
 //! It never panics and never allocates more than the buffer's size justifies.
 
-use super::{
-    check_finite, validate_axis, Axis, BearingRecord, Database, DatabaseMeta, DbError, Shard,
-    StateRecord, BEARING_SCALARS, N_BEARING_SCALARS,
-};
+use super::error::{Axis, DbError};
+use super::records::{BearingRecord, StateRecord, BEARING_SCALARS, N_BEARING_SCALARS};
+use super::shard::Shard;
+use super::table::{check_dimensions, check_finite, validate_axis, Database, DatabaseMeta};
 
 /// The eight magic bytes `89 52 4C 44 42 0D 0A 1A` ("\x89RLDB\r\n\x1a", PNG-style: a
 /// non-ASCII first byte, and CR LF / ^Z to catch text-mode mangling).
@@ -416,7 +416,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
         ));
     }
     // Limits before anything is allocated (docs/limits.md).
-    super::check_dimensions(
+    check_dimensions(
         n_loads.into(),
         n_speeds.into(),
         n_records.into(),

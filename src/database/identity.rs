@@ -7,7 +7,8 @@
 //! model goes through [`check_model`]: the model's fingerprint and journal names must be the
 //! database's.
 
-use super::{Database, DbError};
+use super::error::DbError;
+use super::table::Database;
 use crate::rotor::RotorModel;
 
 impl Database {

@@ -16,7 +16,8 @@
 //! 2.5 % and 97.5 % percentiles of the sample λs, by linear interpolation between order
 //! statistics (Hyndman–Fan type 7: position h = (n − 1) p in the sorted samples).
 
-use super::DbError;
+use super::error::DbError;
+use super::table::Database;
 
 /// Bootstrap samples used by `db-info` (the paper's 1000).
 pub const DEFAULT_BOOTSTRAP_SAMPLES: usize = 1000;
@@ -180,6 +181,32 @@ impl SplitMix64 {
     /// A uniform draw from [0, 1) with 53 random bits.
     pub fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+impl Database {
+    /// Per-state sums for λ_RMS (one cluster per converged state with ≥ 1 valid bearing).
+    pub fn lambda_clusters(&self) -> Vec<ClusterSums> {
+        self.states_slice()
+            .iter()
+            .filter_map(|s| {
+                let mut c = ClusterSums::default();
+                for (b, r) in s.bearings.iter().enumerate() {
+                    if s.is_valid(b) {
+                        c.sum_eps2 += r.eccentricity * r.eccentricity;
+                        c.sum_qr2 += r.q_r * r.q_r;
+                        c.n_pairs += 1;
+                    }
+                }
+                (c.n_pairs > 0).then_some(c)
+            })
+            .collect()
+    }
+
+    /// λ_RMS over the valid (state, bearing) pairs with an `n_samples` cluster-bootstrap 95 %
+    /// percentile CI from `seed` (see [`lambda_rms_bootstrap`]).
+    pub fn lambda_rms(&self, n_samples: usize, seed: u64) -> Result<LambdaRms, DbError> {
+        lambda_rms_bootstrap(&self.lambda_clusters(), n_samples, seed)
     }
 }
 

@@ -26,9 +26,9 @@
 //! ([`DbError::OutOfRange`]); [`LookupTable::lookup_clamped`] clamps each coordinate to its
 //! axis and says so.
 
-use super::{
-    Axis, BearingRecord, Database, DbError, StateRecord, ANGLE_SCALARS, N_BEARING_SCALARS,
-};
+use super::error::{Axis, DbError};
+use super::records::{BearingRecord, StateRecord, ANGLE_SCALARS, N_BEARING_SCALARS};
+use super::table::Database;
 
 /// A full database's values with the fill rule applied, ready for bilinear lookups.
 #[derive(Clone, Debug)]
@@ -334,6 +334,13 @@ impl LookupTable {
             any_unconverged,
             bearings,
         }
+    }
+}
+
+impl Database {
+    /// Builds the lookup table (applies the fill rule); the database must be full.
+    pub fn lookup_table(&self) -> Result<LookupTable, DbError> {
+        LookupTable::new(self)
     }
 }
 

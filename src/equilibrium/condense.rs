@@ -15,7 +15,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::EquilibriumError;
+use super::error::EquilibriumError;
 
 /// A linear shaft condensed onto `boundary` DOFs, with its load patterns.
 #[derive(Debug, Clone)]

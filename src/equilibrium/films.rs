@@ -5,8 +5,8 @@
 //! tangent), so that the tangent of the state just solved reuses the factorisation of the
 //! solve, and the converged state's dynamic coefficients reuse the last Newton evaluation.
 
+use super::error::EquilibriumError;
 use super::newton::{FilmReaction, JournalFilms};
-use super::EquilibriumError;
 use crate::film::{
     Bearing, CoefficientMethod, DynamicCoefficients, FilmError, FilmJacobian, FilmSolution,
     FilmSolver, JournalState, TangentParts,

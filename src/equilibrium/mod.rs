@@ -1,12 +1,14 @@
 //! Coupled shaft–oil-film equilibrium of all journals (paper §2.4, eqs. 3–6 and 12–14).
 
 pub mod condense;
+pub mod error;
 pub mod films;
 pub mod newton;
 pub mod rig;
 pub mod system;
 
 pub use condense::Condensation;
+pub use error::EquilibriumError;
 pub use films::HydrodynamicFilms;
 pub use newton::{
     CondensedShaft, FilmReaction, IterationRecord, JournalFilms, NewtonOptions, NewtonOutcome,
@@ -14,34 +16,3 @@ pub use newton::{
 };
 pub use rig::{BearingState, EquilibriumState, NodeDeflection, PointOptions, Rig, DEFAULT_LAMBDA};
 pub use system::{CoupledSystem, ShaftData};
-
-/// Why a coupled equilibrium could not be found.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum EquilibriumError {
-    /// The model cannot be set up (bad DOFs, indefinite shaft …).
-    #[error("model: {0}")]
-    Model(String),
-    /// A film reports contact or a film thinner than the admissible floor.
-    #[error("film contact at journal {journal}: h_min/C = {h_min:.3e}")]
-    FilmContact {
-        /// Journal index.
-        journal: usize,
-        /// Minimum film thickness h/C reached.
-        h_min: f64,
-    },
-    /// A film solve failed for another reason than contact.
-    #[error("film solve: {0}")]
-    Film(#[from] crate::film::FilmError),
-    /// Newton did not converge; carries the last iterate.
-    #[error("not converged after {iterations} iterations (r_rel = {residual_rel:.3e}): {reason}")]
-    NotConverged {
-        /// Iterations done.
-        iterations: usize,
-        /// r_rel of the last iterate (eq. 14).
-        residual_rel: f64,
-        /// Last iterate u_b.
-        last: Vec<f64>,
-        /// What stopped it.
-        reason: String,
-    },
-}

@@ -13,7 +13,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::EquilibriumError;
+use super::error::EquilibriumError;
 
 /// The film reaction of one journal and its derivatives, in SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]

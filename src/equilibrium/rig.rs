@@ -5,10 +5,10 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use super::error::EquilibriumError;
 use super::films::HydrodynamicFilms;
 use super::newton::{IterationRecord, NewtonOptions};
 use super::system::{CoupledSystem, ShaftData};
-use super::EquilibriumError;
 use crate::film::{Bearing, Grid, JournalState};
 use crate::rotor::{self, Assembly, Dof, RotorModel};
 use crate::units::rpm_to_rad_s;

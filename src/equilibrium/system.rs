@@ -4,9 +4,9 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::condense::Condensation;
+use super::error::EquilibriumError;
 use super::films::HydrodynamicFilms;
 use super::newton::{self, CondensedShaft, FilmReaction, NewtonOptions, NewtonOutcome};
-use super::EquilibriumError;
 use crate::film::Bearing;
 
 /// Everything about the rig that does not change with load and speed.

@@ -6,7 +6,11 @@ use super::axes::{
     check_size, draw_mesh, format_sig, frame, header, no_data, palette, AutoRange, AxisSpec,
     ChartLayout, FrameOpts, Glyph, LegendItem, Pen, PixelRect, INK,
 };
-use super::{check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::check::check_len;
+use super::csv::{csv_field, csv_line, csv_num};
+use super::error::PlotError;
+use super::hover::HoverHit;
+use super::style::Style;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};

@@ -4,7 +4,7 @@
 //! rasterised here, in Rust, into a plain RGBA buffer: the page hands it to the canvas with
 //! `putImageData`, the SVG export embeds it as a PNG `<image>`.
 
-use super::PlotError;
+use super::error::PlotError;
 use serde::{Deserialize, Serialize};
 
 /// Colour of grid points whose value is not finite (light grey).

@@ -6,10 +6,12 @@ use super::axes::{
     pixel_runs, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen, PixelRect,
     Shape, INK, WHITE_RGB,
 };
+use super::check::{check_increasing, check_len};
 use super::colormap::{rasterize_grid, viridis, RgbaImage};
-use super::{
-    check_increasing, check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style,
-};
+use super::csv::{csv_field, csv_line, csv_num};
+use super::error::PlotError;
+use super::hover::HoverHit;
+use super::style::Style;
 use crate::plot::axes::format_sig;
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -6,7 +6,10 @@ use super::axes::{
     palette, pixel_runs, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen,
     Shape, INK,
 };
-use super::{csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::csv::{csv_field, csv_line, csv_num};
+use super::error::PlotError;
+use super::hover::HoverHit;
+use super::style::Style;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};

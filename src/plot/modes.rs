@@ -5,7 +5,11 @@ use super::axes::{
     check_size, draw_mesh, draw_polyline, format_sig, frame, header, nearest, no_data, palette,
     pixel_runs, AutoRange, AxisSpec, ChartLayout, FrameOpts, Glyph, LegendItem, Pen, MUTED,
 };
-use super::{check_len, csv_field, csv_line, csv_num, HoverHit, PlotError, Style};
+use super::check::check_len;
+use super::csv::{csv_field, csv_line, csv_num};
+use super::error::PlotError;
+use super::hover::HoverHit;
+use super::style::Style;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};

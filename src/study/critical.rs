@@ -12,8 +12,8 @@
 
 use serde::Serialize;
 
+use super::error::StudyError;
 use super::modal::CB_MODES;
-use super::StudyError;
 use crate::dynamics::{
     campbell, rpm_to_rad_s, CampbellOptions, CriticalOptions, DynamicModel, DynamicsError,
     LiveSource,

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::StudyError;
+use super::error::StudyError;
 use crate::equilibrium::{BearingState, EquilibriumState, HydrodynamicFilms, PointOptions, Rig};
 use crate::film::JournalState;
 use crate::plot::{DiskSketch, JournalSketch, RotorSketchData, SketchPlanes, SupportSketch};

@@ -14,6 +14,7 @@
 //! * [`paper`] — the paper's published numbers (reference text only).
 
 pub mod critical;
+pub mod error;
 pub mod film_states;
 pub mod modal;
 pub mod paper;
@@ -23,40 +24,17 @@ pub mod validation;
 
 use serde::Serialize;
 
-use crate::database::{Database, DbError};
-use crate::equilibrium::{EquilibriumError, PointOptions, Rig};
-use crate::film::FilmError;
+use crate::database::Database;
+use crate::equilibrium::{PointOptions, Rig};
 use crate::units::linspace;
 
 pub use critical::{first_synchronous_critical, FirstCritical};
+pub use error::StudyError;
 pub use film_states::{find_m_r, FilmCase};
 pub use support::{LoadColumn, TraceChanges};
 pub use validation::ValidationRow;
 
 pub use crate::view::database::{DatabaseSummary, MrRanges};
-
-/// Why the study could not be run.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum StudyError {
-    /// Bad options.
-    #[error("input: {0}")]
-    Input(String),
-    /// A coupled equilibrium needed for a figure failed.
-    #[error("equilibrium: {0}")]
-    Equilibrium(#[from] EquilibriumError),
-    /// A film solve of the validation section failed.
-    #[error("film: {0}")]
-    Film(#[from] FilmError),
-    /// The database.
-    #[error("database: {0}")]
-    Database(#[from] DbError),
-    /// Modal analysis.
-    #[error("dynamics: {0}")]
-    Dynamics(String),
-    /// Drawing a figure.
-    #[error("plot: {0}")]
-    Plot(#[from] crate::plot::PlotError),
-}
 
 /// What to compute.
 #[derive(Debug, Clone, PartialEq)]

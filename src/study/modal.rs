@@ -8,7 +8,7 @@
 
 use serde::Serialize;
 
-use super::StudyError;
+use super::error::StudyError;
 use crate::dynamics::{
     self, campbell, track_loads, Campbell, CampbellOptions, CoefficientSource, DynamicModel,
     LiveSource, LoadTracking, TrackOptions,

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use super::StudyError;
+use super::error::StudyError;
 use crate::database::build::{self, BuildOptions};
 use crate::database::{BearingRecord, Database, StateRecord};
 use crate::equilibrium::{PointOptions, Rig};

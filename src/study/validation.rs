@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use super::StudyError;
+use super::error::StudyError;
 use crate::film::reference::{long_bearing_force_rt, short_bearing_xy};
 use crate::film::{Bearing, FilmSolver, Grid, JournalState};
 

@@ -1,7 +1,8 @@
 //! The chart frame: a plotters chart whose plotting area and mapping match our
 //! [`ChartLayout`], its mesh (axes, ticks, labels, grid), and the minimum-size check.
 
-use super::super::{PlotError, Style};
+use super::super::error::PlotError;
+use super::super::style::Style;
 use super::layout::{AxisMap, ChartLayout, PixelRect};
 use super::style::{Pen, GRID, INK};
 use super::ticks::{AxisSpec, Coord};

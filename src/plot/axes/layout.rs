@@ -1,7 +1,7 @@
 //! Where a chart is: pixel rectangles, the data ↔ pixel mapping of each axis, and finding
 //! the datum nearest to the pointer (for the `hover()` functions).
 
-use super::super::HoverHit;
+use super::super::hover::HoverHit;
 use serde::{Deserialize, Serialize};
 
 /// A rectangle of device pixels; `x1` and `y1` are exclusive.

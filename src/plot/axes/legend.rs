@@ -1,7 +1,8 @@
 //! The chart header: background, title and the legend rows (wrapped to the width), and
 //! the "no data" note.
 
-use super::super::{PlotError, Style};
+use super::super::error::PlotError;
+use super::super::style::Style;
 use super::style::{draw_marker, draw_polyline, Pen, Shape, INK, MUTED, WHITE_RGB};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};

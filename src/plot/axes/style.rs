@@ -1,7 +1,9 @@
 //! Colours, marker glyphs, text (the [`Pen`], which sizes fonts for the backend) and
 //! polylines — the drawing primitives every chart shares.
 
-use super::super::{fonts, PlotError, Style};
+use super::super::error::PlotError;
+use super::super::fonts;
+use super::super::style::Style;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};

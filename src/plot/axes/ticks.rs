@@ -1,7 +1,7 @@
 //! Axis ranges and ticks: automatic ranges (linear and log), 1-2-5 tick steps, tick labels
 //! with just enough decimals, and the plotters coordinate type that draws our ticks.
 
-use super::super::PlotError;
+use super::super::error::PlotError;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::prelude::*;
 
