@@ -12,6 +12,7 @@
 //!   converged coefficients (paper §2.4, eqs. 3–6, 12–14).
 //! * [`rotor`] — rotor model files, Timoshenko shaft elements, assembly and modal analysis
 //!   (paper §2.2, eqs. 1–2, 15).
+//! * [`ross`] — import and export of ROSS (ross-rotordynamics 2.x) rotor files.
 //! * [`dynamics`] — Campbell diagrams, synchronous critical speeds, cMAC branch tracking over
 //!   speed and end load, support participation and unbalance response on the database or on
 //!   live equilibria (paper §2.5, §3.2, eqs. 15–18).
@@ -29,6 +30,7 @@ pub mod dynamics;
 pub mod equilibrium;
 pub mod film;
 pub mod plot;
+pub mod ross;
 pub mod rotor;
 pub mod study;
 pub mod web;

@@ -4,7 +4,7 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::dyn_common::{parse_range, DynArgs, Setup};
+use super::dyn_common::{extrapolated_rpm, parse_speeds, DynArgs, Setup};
 use rotorlab::dynamics::{campbell, participation, Participation};
 use rotorlab::rotor::Whirl;
 
@@ -13,10 +13,15 @@ use rotorlab::rotor::Whirl;
 pub struct CampbellArgs {
     #[command(flatten)]
     common: DynArgs,
-    /// End load F (N).
-    #[arg(long = "load-n", value_name = "F", allow_negative_numbers = true)]
+    /// End load F (N); journal models only (default 0).
+    #[arg(
+        long = "load-n",
+        value_name = "F",
+        allow_negative_numbers = true,
+        default_value_t = 0.0
+    )]
     load_n: f64,
-    /// Speeds START:STOP:COUNT (rpm).
+    /// Speeds START:STOP:COUNT, in `--speed-unit` (default rpm).
     #[arg(long, value_name = "A:B:N", default_value = "1000:8000:141")]
     speeds: String,
 }
@@ -57,8 +62,12 @@ struct Output {
     load_n: f64,
     branches: Vec<BranchOut>,
     critical_speeds_rpm: Vec<f64>,
+    critical_speeds_rad_s: Vec<f64>,
     critical_speeds: Vec<CriticalOut>,
     max_inter_branch_cmac: f64,
+    /// Speeds (rpm) of the sweep and critical speeds at which a support table was
+    /// extrapolated.
+    extrapolated_rpm: Vec<f64>,
     any_clamped: bool,
     any_unconverged: bool,
 }
@@ -75,7 +84,7 @@ pub fn run(args: &CampbellArgs) -> i32 {
 }
 
 fn run_inner(args: &CampbellArgs) -> Result<(), String> {
-    let speeds = parse_range("speeds", &args.speeds)?;
+    let speeds = parse_speeds(&args.common, &args.speeds)?;
     let setup = Setup::new(&args.common)?;
     let mut src = setup.source(args.load_n, !args.common.no_clamp)?;
     let c =
@@ -118,6 +127,14 @@ fn run_inner(args: &CampbellArgs) -> Result<(), String> {
             })
             .collect(),
         critical_speeds_rpm: criticals.iter().map(|c| c.speed_rpm).collect(),
+        critical_speeds_rad_s: criticals
+            .iter()
+            .map(|c| rotorlab::dynamics::rpm_to_rad_s(c.speed_rpm))
+            .collect(),
+        extrapolated_rpm: extrapolated_rpm(
+            &setup.asm,
+            speeds.iter().copied().chain(criticals.iter().map(|c| c.speed_rpm)),
+        ),
         critical_speeds: criticals,
         max_inter_branch_cmac: c.max_inter_branch_cmac,
         any_clamped: c.any_clamped,
@@ -155,7 +172,7 @@ fn run_inner(args: &CampbellArgs) -> Result<(), String> {
             b.min_adjacent_cmac,
             b.critical_speeds_rpm
                 .iter()
-                .map(|s| format!("{s:.3}"))
+                .map(|s| format!("{s:.3} ({:.3} rad/s)", rotorlab::dynamics::rpm_to_rad_s(*s)))
                 .collect::<Vec<_>>()
                 .join(", ")
         );
@@ -166,6 +183,12 @@ fn run_inner(args: &CampbellArgs) -> Result<(), String> {
     println!("max inter-branch cMAC {:.4}", out.max_inter_branch_cmac);
     if out.any_clamped {
         println!("note: some lookups were clamped to the database grid");
+    }
+    if !out.extrapolated_rpm.is_empty() {
+        println!(
+            "note: support tables extrapolated beyond their speeds at {} of the speeds",
+            out.extrapolated_rpm.len()
+        );
     }
     if out.any_unconverged {
         println!("note: some lookups used unconverged (filled) database entries");

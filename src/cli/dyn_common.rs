@@ -1,17 +1,39 @@
 //! Options shared by `rotorlab campbell`, `track` and `unbalance` (docs/cli.md): the model,
-//! the coefficient source (database file or live equilibria), the eigen-model, speed ranges.
+//! the coefficient source (database file or live equilibria for journal models; the linear
+//! supports alone for models without journals), the eigen-model, speed ranges and their
+//! unit.
 
 use std::path::PathBuf;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 
 use rotorlab::database::LookupTable;
 use rotorlab::dynamics::{
-    linspace, session::SESSION_CB_MODES, CampbellOptions, CoefficientSource, DynamicModel,
-    LiveSource, TableSource,
+    linspace, rpm_to_rad_s, session::SESSION_CB_MODES, CampbellOptions, CoefficientSource,
+    DynamicModel, LiveSource, TableSource, WithSupportTables,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
-use rotorlab::rotor::RotorModel;
+use rotorlab::rotor::{Assembly, RotorModel};
+
+/// Unit of `--speeds`.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpeedUnit {
+    /// Revolutions per minute.
+    Rpm,
+    /// Radians per second.
+    #[value(name = "rad/s")]
+    RadS,
+}
+
+impl SpeedUnit {
+    /// A speed in this unit → rpm.
+    pub fn to_rpm(self, v: f64) -> f64 {
+        match self {
+            Self::Rpm => v,
+            Self::RadS => v * 60.0 / std::f64::consts::TAU,
+        }
+    }
+}
 
 /// Model, source and solver options.
 #[derive(Args, Debug, Clone)]
@@ -36,6 +58,9 @@ pub struct DynArgs {
     /// Branches tracked (the lowest modes at the first speed).
     #[arg(long, value_name = "N", default_value_t = 8)]
     pub branches: usize,
+    /// Unit of the `--speeds` range: rpm or rad/s (outputs give rpm, and rad/s beside it).
+    #[arg(long, value_name = "UNIT", value_enum, default_value = "rpm")]
+    pub speed_unit: SpeedUnit,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -55,12 +80,33 @@ pub fn parse_range(what: &str, spec: &str) -> Result<Vec<f64>, String> {
     linspace(a, b, n).map_err(|e| format!("--{what}: {e}"))
 }
 
+/// `--speeds` START:STOP:COUNT in `--speed-unit`, as rpm.
+pub fn parse_speeds(a: &DynArgs, spec: &str) -> Result<Vec<f64>, String> {
+    Ok(parse_range("speeds", spec)?
+        .into_iter()
+        .map(|v| a.speed_unit.to_rpm(v))
+        .collect())
+}
+
+/// The speeds (rpm) at which some tabulated support of `asm` is extrapolated.
+pub fn extrapolated_rpm(asm: &Assembly, speeds_rpm: impl IntoIterator<Item = f64>) -> Vec<f64> {
+    speeds_rpm
+        .into_iter()
+        .filter(|&s| asm.tabulated_at(rpm_to_rad_s(s)).1)
+        .collect()
+}
+
 /// Everything a dynamic command needs.
 pub struct Setup {
     /// Model name (or file).
     pub model_name: String,
-    /// The rig (assembly + films for live equilibria).
-    pub rig: Rig,
+    /// The rotor model.
+    pub rotor: RotorModel,
+    /// Its assembly.
+    pub asm: Assembly,
+    /// The journal rig (assembly + films for live equilibria); `None` for a model without
+    /// journal bearings, whose supports are all linear (constant, tabulated or pinned).
+    pub rig: Option<Rig>,
     /// The eigen-model.
     pub model: DynamicModel,
     /// The database, if given.
@@ -84,7 +130,15 @@ impl Setup {
             }
             None => ("default rig".to_string(), RotorModel::default_rig()),
         };
-        let rig = Rig::new(rotor, None).map_err(|e| e.to_string())?;
+        let asm = Assembly::new(&rotor).map_err(|e| e.to_string())?;
+        let rig = if asm.journals.is_empty() {
+            if a.db.is_some() {
+                return Err("--db: the model has no journal bearings (its linear supports need no coefficient database)".into());
+            }
+            None
+        } else {
+            Some(Rig::new(rotor.clone(), None).map_err(|e| e.to_string())?)
+        };
         let table = match &a.db {
             Some(p) => Some(
                 crate::cli::db::read_database(p)?
@@ -94,9 +148,9 @@ impl Setup {
             None => None,
         };
         let (model, method) = if a.full {
-            (DynamicModel::full(&rig.assembly), "full".to_string())
+            (DynamicModel::full(&asm), "full".to_string())
         } else {
-            let m = DynamicModel::craig_bampton(&rig.assembly, a.cb_modes, &[])
+            let m = DynamicModel::craig_bampton(&asm, a.cb_modes, &[])
                 .map_err(|e| e.to_string())?;
             let s = format!(
                 "craig-bampton ({} modes, {} coordinates)",
@@ -107,6 +161,8 @@ impl Setup {
         };
         Ok(Self {
             model_name,
+            rotor,
+            asm,
             rig,
             model,
             table,
@@ -124,23 +180,26 @@ impl Setup {
         load_n: f64,
         clamp: bool,
     ) -> Result<Box<dyn CoefficientSource + '_>, String> {
+        let Some(rig) = &self.rig else {
+            return Ok(Box::new(WithSupportTables::linear(&self.asm)));
+        };
         Ok(match &self.table {
             Some(t) => Box::new(
-                TableSource::new(t, &self.rig.assembly, load_n, clamp)
-                    .map_err(|e| e.to_string())?,
+                TableSource::new(t, &rig.assembly, load_n, clamp).map_err(|e| e.to_string())?,
             ),
             None => Box::new(
-                LiveSource::new(&self.rig, load_n, PointOptions::default())
+                LiveSource::new(rig, load_n, PointOptions::default())
                     .map_err(|e| e.to_string())?,
             ),
         })
     }
 
-    /// "database FILE" or "live equilibrium".
+    /// "database FILE", "live equilibrium" or "linear supports".
     pub fn source_name(&self, a: &DynArgs) -> String {
-        match &a.db {
-            Some(p) => format!("database {}", p.display()),
-            None => "live equilibrium".into(),
+        match (&self.rig, &a.db) {
+            (None, _) => "linear supports".into(),
+            (Some(_), Some(p)) => format!("database {}", p.display()),
+            (Some(_), None) => "live equilibrium".into(),
         }
     }
 }

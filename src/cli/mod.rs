@@ -8,6 +8,8 @@ mod campbell;
 mod db;
 mod dyn_common;
 mod equilibrium;
+mod export_ross;
+mod import_ross;
 mod modal;
 mod study;
 mod track;
@@ -48,6 +50,10 @@ enum Command {
     Unbalance(unbalance::UnbalanceArgs),
     /// The paper's §3 study on the default rig: Markdown report with SVG figures.
     Study(study::StudyArgs),
+    /// Convert a rotor saved by ROSS 2.x (`Rotor.save`) into a rotorlab model file.
+    ImportRoss(import_ross::ImportRossArgs),
+    /// Write a rotorlab model as a ROSS 2.x rotor file (`ross.Rotor.load`).
+    ExportRoss(export_ross::ExportRossArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -68,5 +74,7 @@ pub fn run() -> i32 {
         Command::Track(args) => track::run(&args),
         Command::Unbalance(args) => unbalance::run(&args),
         Command::Study(args) => study::run(&args),
+        Command::ImportRoss(args) => import_ross::run(&args),
+        Command::ExportRoss(args) => export_ross::run(&args),
     }
 }

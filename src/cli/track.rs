@@ -5,7 +5,7 @@
 use clap::Args;
 use serde::Serialize;
 
-use super::dyn_common::{parse_range, DynArgs, Setup};
+use super::dyn_common::{parse_range, parse_speeds, DynArgs, Setup};
 use rotorlab::dynamics::{
     track_loads, CoefficientSource, DynamicsError, LoadTracking, TrackOptions,
 };
@@ -18,7 +18,7 @@ pub struct TrackArgs {
     /// End loads START:STOP:COUNT (N).
     #[arg(long, value_name = "A:B:N", default_value = "0:30:31")]
     loads: String,
-    /// Speeds of the Campbell sweep at each load, START:STOP:COUNT (rpm).
+    /// Speeds of the Campbell sweep at each load, START:STOP:COUNT, in `--speed-unit`.
     #[arg(long, value_name = "A:B:N", default_value = "1000:8000:71")]
     speeds: String,
 }
@@ -45,7 +45,7 @@ pub fn run(args: &TrackArgs) -> i32 {
 
 fn run_inner(args: &TrackArgs) -> Result<(), String> {
     let loads = parse_range("loads", &args.loads)?;
-    let speeds = parse_range("speeds", &args.speeds)?;
+    let speeds = parse_speeds(&args.common, &args.speeds)?;
     let setup = Setup::new(&args.common)?;
     let clamp = !args.common.no_clamp;
     let opts = TrackOptions {

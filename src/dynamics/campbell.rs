@@ -200,16 +200,17 @@ pub(crate) fn assign_by_cmac(
     out
 }
 
-/// Checks a speed list: non-empty, finite, positive, strictly increasing.
+/// Checks a speed list: non-empty, finite, ≥ 0 (a standing rotor on linear supports is
+/// fine; journal sources reject Ω = 0 themselves), strictly increasing.
 pub(crate) fn check_speeds(speeds_rpm: &[f64]) -> Result<(), DynamicsError> {
     if speeds_rpm.is_empty() {
         return Err(invalid("speeds", "empty"));
     }
     for (i, &s) in speeds_rpm.iter().enumerate() {
-        if !(s.is_finite() && s > 0.0) {
+        if !(s.is_finite() && s >= 0.0) {
             return Err(invalid(
                 "speeds",
-                format!("{s} rpm is not finite and positive"),
+                format!("{s} rpm is not finite and ≥ 0"),
             ));
         }
         if i > 0 && s <= speeds_rpm[i - 1] {

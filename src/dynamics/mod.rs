@@ -10,6 +10,7 @@
 //!
 //! One module per idea:
 //! * [`sources`] — where K_oil, C_oil come from at a given speed;
+//! * [`support_tables`] — the model's speed-dependent linear supports added to a source;
 //! * [`model`] — the eigen-model: the full assembly or a Craig–Bampton reduction with the
 //!   journal DOFs retained, computed once and reused at every speed, and the per-speed modes;
 //! * [`campbell`] — the speed sweep with cMAC branch tracking (eq. 18) and branch labels;
@@ -17,7 +18,8 @@
 //! * [`tracking`] — continuation of the synchronous branches over the end load;
 //! * [`participation`] — generalised bearing-stiffness and bearing-location displacement
 //!   participation (docs/theory.md);
-//! * [`unbalance`] — steady-state unbalance response;
+//! * [`unbalance`] — steady-state unbalance response; [`orbit`] — a node's synchronous
+//!   orbit (axes, whirl sense);
 //! * [`session`] — the interactive session behind the page's `DynamicsSession`;
 //! * [`plots`] — conversion to the chart data types of [`crate::plot`].
 //!
@@ -26,19 +28,23 @@
 pub mod campbell;
 pub mod critical;
 pub mod model;
+pub mod orbit;
 pub mod participation;
 pub mod plots;
 pub mod session;
 pub mod sources;
+pub mod support_tables;
 pub mod tracking;
 pub mod unbalance;
 
 pub use campbell::{campbell, Branch, BranchPoint, Campbell, CampbellOptions};
 pub use critical::{critical_speeds, refine_critical, CriticalSpeed};
 pub use model::{cmac_mass, DynMode, DynamicModel, ModelKind};
+pub use orbit::{orbit, Orbit, OrbitWhirl};
 pub use participation::{participation, Participation};
 pub use session::{linspace, CampbellView, Session};
 pub use sources::{CoefficientSource, FixedSource, JournalCoefficients, LiveSource, TableSource};
+pub use support_tables::WithSupportTables;
 pub use tracking::{track_loads, LoadTracking, TrackOptions, TrackPoint, TrackedBranch};
 pub use unbalance::{unbalance_response, NodeResponse, Unbalance, UnbalanceResponse};
 

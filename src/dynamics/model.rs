@@ -78,6 +78,8 @@ pub struct DynamicModel {
     retained: Vec<(usize, usize, usize)>,
     /// Diagonal entries (M_xx, M_yy) of the full consistent mass matrix at every node (kg).
     node_mass: Vec<(f64, f64)>,
+    /// Pinned nodes (x = y = 0, eliminated): support coefficients there act on no motion.
+    pinned: Vec<usize>,
 }
 
 fn node_mass(asm: &Assembly) -> Vec<(f64, f64)> {
@@ -96,24 +98,64 @@ fn solve_err(what: &str) -> DynamicsError {
 }
 
 impl DynamicModel {
-    /// The full model (every DOF of the assembly).
+    /// The full model (every DOF of the assembly; the x, y of pinned supports eliminated).
     pub fn full(asm: &Assembly) -> Self {
         let n = asm.n_dof();
+        if asm.pinned.is_empty() {
+            let retained = (0..asm.n_nodes())
+                .map(|nd| (nd, dof(nd, Dof::X), dof(nd, Dof::Y)))
+                .collect();
+            return Self {
+                kind: ModelKind::Full,
+                n_nodes: asm.n_nodes(),
+                n_full: n,
+                t: None,
+                xy: None,
+                m: asm.m.clone(),
+                k: asm.stiffness(),
+                c: asm.damping(),
+                g: asm.g.clone(),
+                retained,
+                node_mass: node_mass(asm),
+                pinned: Vec::new(),
+            };
+        }
+        let free = asm.free_dofs();
+        let t = DMatrix::from_fn(n, free.len(), |d, q| if free[q] == d { 1.0 } else { 0.0 });
+        let position = |d: usize| free.binary_search(&d).ok();
         let retained = (0..asm.n_nodes())
-            .map(|nd| (nd, dof(nd, Dof::X), dof(nd, Dof::Y)))
+            .filter_map(|nd| Some((nd, position(dof(nd, Dof::X))?, position(dof(nd, Dof::Y))?)))
             .collect();
+        Self::projected(asm, ModelKind::Full, t, retained)
+    }
+
+    /// A model q = T r with the projected matrices.
+    fn projected(
+        asm: &Assembly,
+        kind: ModelKind,
+        t: DMatrix<f64>,
+        retained: Vec<(usize, usize, usize)>,
+    ) -> Self {
+        let project = |a: &DMatrix<f64>| t.transpose() * a * &t;
+        let m = project(&asm.m);
+        let m = (&m + m.transpose()) * 0.5;
+        let xy = DMatrix::from_fn(2 * asm.n_nodes(), t.ncols(), |p, q| {
+            let d = if p % 2 == 0 { Dof::X } else { Dof::Y };
+            t[(dof(p / 2, d), q)]
+        });
         Self {
-            kind: ModelKind::Full,
+            kind,
             n_nodes: asm.n_nodes(),
-            n_full: n,
-            t: None,
-            xy: None,
-            m: asm.m.clone(),
-            k: asm.stiffness(),
-            c: asm.damping(),
-            g: asm.g.clone(),
+            n_full: asm.n_dof(),
+            k: project(&asm.stiffness()),
+            c: project(&asm.damping()),
+            g: project(&asm.g),
+            m,
+            xy: Some(xy),
+            t: Some(t),
             retained,
             node_mass: node_mass(asm),
+            pinned: asm.pinned.clone(),
         }
     }
 
@@ -131,14 +173,16 @@ impl DynamicModel {
             .iter()
             .map(|j| j.node)
             .chain(asm.linear_supports.iter().map(|s| s.node))
+            .chain(asm.tabulated.iter().map(|s| s.node))
             .chain(extra_nodes.iter().copied())
+            .filter(|nd| asm.pinned.binary_search(nd).is_err())
             .collect();
         nodes.sort_unstable();
         nodes.dedup();
         if let Some(&bad) = nodes.iter().find(|&&nd| nd >= asm.n_nodes()) {
             return Err(invalid("node", format!("{bad} beyond the mesh")));
         }
-        if nodes.len() < 2 {
+        if nodes.len() + asm.pinned.len() < 2 {
             return Err(invalid(
                 "model",
                 "Craig–Bampton needs at least two support nodes",
@@ -148,7 +192,9 @@ impl DynamicModel {
             .iter()
             .flat_map(|&nd| [dof(nd, Dof::X), dof(nd, Dof::Y)])
             .collect();
-        let mut is_b = vec![false; n];
+        // Pinned DOFs are in neither set: they are zero.
+        let mut is_b = vec![true; n];
+        asm.free_dofs().iter().for_each(|&d| is_b[d] = false);
         b.iter().for_each(|&d| is_b[d] = true);
         let i: Vec<usize> = (0..n).filter(|&d| !is_b[d]).collect();
         let (nb, ni) = (b.len(), i.len());
@@ -225,31 +271,17 @@ impl DynamicModel {
                 t[(d, nb + q)] = phi[(p, q)];
             }
         }
-        let project = |a: &DMatrix<f64>| t.transpose() * a * &t;
-        let m = project(&asm.m);
-        let m = (&m + m.transpose()) * 0.5;
-        let xy = DMatrix::from_fn(2 * asm.n_nodes(), m_r, |p, q| {
-            let d = if p % 2 == 0 { Dof::X } else { Dof::Y };
-            t[(dof(p / 2, d), q)]
-        });
         let retained = nodes
             .iter()
             .enumerate()
             .map(|(p, &nd)| (nd, 2 * p, 2 * p + 1))
             .collect();
-        Ok(Self {
-            kind: ModelKind::CraigBampton { n_modes: nm },
-            n_nodes: asm.n_nodes(),
-            n_full: n,
-            k: project(&k0),
-            c: project(&asm.damping()),
-            g: project(&asm.g),
-            m,
-            xy: Some(xy),
-            t: Some(t),
+        Ok(Self::projected(
+            asm,
+            ModelKind::CraigBampton { n_modes: nm },
+            t,
             retained,
-            node_mass: node_mass(asm),
-        })
+        ))
     }
 
     /// Which model this is.
@@ -306,6 +338,9 @@ impl DynamicModel {
                     "support coefficients",
                     format!("non-finite coefficient at node {}", s.node),
                 ));
+            }
+            if self.pinned.binary_search(&s.node).is_ok() {
+                continue;
             }
             let (ix, iy) = self.retained_xy(s.node)?;
             let idx = [ix, iy];

@@ -77,11 +77,21 @@ impl Rig {
                 "the model has no journal supports".into(),
             ));
         }
-        if !assembly.linear_supports.is_empty() {
+        // Constant linear supports carry load beside the journals (their K_b is part of
+        // the condensed shaft); tabulated and pinned ones are not (yet) part of the
+        // coupled equilibrium.
+        if let Some(t) = assembly.tabulated.first() {
+            return Err(EquilibriumError::Model(format!(
+                "support `{}` is tabulated over speed: the coupled journal equilibrium takes constant linear supports only",
+                t.name
+            )));
+        }
+        if !assembly.pinned.is_empty() {
             return Err(EquilibriumError::Model(
-                "linear supports are not part of the coupled journal equilibrium".into(),
+                "pinned supports are not part of the coupled journal equilibrium; use a stiff linear support".into(),
             ));
         }
+        let k_shaft = assembly.stiffness();
         let grid = grid.unwrap_or_default();
         let n = assembly.n_dof();
         let nj = assembly.journals.len();
@@ -111,7 +121,7 @@ impl Rig {
             .collect::<Result<Vec<_>, _>>()?;
         let system = CoupledSystem::new(
             ShaftData {
-                k_s: &assembly.k_s,
+                k_s: &k_shaft,
                 gravity: &assembly.f_g,
                 end_load: &assembly.f_end_unit,
                 journal_dofs,

@@ -29,7 +29,7 @@ pub struct CoupledSystem {
 
 /// Input of [`CoupledSystem::new`]: the shaft's static data.
 pub struct ShaftData<'a> {
-    /// Structural stiffness K_s (n × n), no supports.
+    /// Shaft stiffness K_s plus the model's constant linear supports K_b (n × n).
     pub k_s: &'a DMatrix<f64>,
     /// Gravity load vector f_g (n), N.
     pub gravity: &'a DVector<f64>,

@@ -12,6 +12,7 @@ use super::error::RotorError;
 use super::model::{
     EndLoad, JournalBearing, LinearSupport, RotorModel, StructuralDamping, SupportKind, GRAVITY,
 };
+use super::support_table::TabulatedSupport;
 
 /// DOFs per node.
 pub const DOF_PER_NODE: usize = 4;
@@ -54,6 +55,17 @@ pub struct LinearSupportAt {
     pub node: usize,
     /// Coefficients.
     pub support: LinearSupport,
+}
+
+/// A tabulated (speed-dependent) linear support of the model with its node.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TabulatedSupportAt {
+    /// Support name.
+    pub name: String,
+    /// Node index.
+    pub node: usize,
+    /// The coefficient tables.
+    pub table: TabulatedSupport,
 }
 
 /// 2×2 stiffness and damping acting on the (x, y) DOFs of a node — a linear support, or a
@@ -122,6 +134,12 @@ pub struct Assembly {
     pub journals: Vec<JournalSupport>,
     /// Linear supports in file order.
     pub linear_supports: Vec<LinearSupportAt>,
+    /// Tabulated linear supports in file order; not in `k_b`, `c_b` (they depend on the
+    /// speed): [`Assembly::system_matrices`] adds them at its speed.
+    pub tabulated: Vec<TabulatedSupportAt>,
+    /// Nodes of the pinned (rigid) supports, sorted, each once: their x and y DOFs are
+    /// constrained to zero ([`Assembly::free_dofs`]).
+    pub pinned: Vec<usize>,
 }
 
 impl Assembly {
@@ -181,6 +199,8 @@ impl Assembly {
         let mut c_b = DMatrix::zeros(n, n);
         let mut journals = Vec::new();
         let mut linear_supports = Vec::new();
+        let mut tabulated = Vec::new();
+        let mut pinned = Vec::new();
         for s in &model.supports {
             match &s.kind {
                 SupportKind::Linear(l) => {
@@ -201,8 +221,16 @@ impl Assembly {
                     node: s.node,
                     bearing: j.clone(),
                 }),
+                SupportKind::Tabulated(t) => tabulated.push(TabulatedSupportAt {
+                    name: s.name.clone(),
+                    node: s.node,
+                    table: t.clone(),
+                }),
+                SupportKind::Pinned => pinned.push(s.node),
             }
         }
+        pinned.sort_unstable();
+        pinned.dedup();
         let mut f_end_unit = DVector::zeros(n);
         let (cx, cy) = model.end_load.direction();
         f_end_unit[dof(model.end_load.node, Dof::X)] = cx;
@@ -221,6 +249,8 @@ impl Assembly {
             end_load: model.end_load,
             journals,
             linear_supports,
+            tabulated,
+            pinned,
         })
     }
 
@@ -260,7 +290,8 @@ impl Assembly {
         }
         let mut k = self.stiffness();
         let mut c = self.damping() + &self.g * speed_rad_s;
-        for s in extra {
+        let (tabulated, _) = self.tabulated_at(speed_rad_s);
+        for s in tabulated.iter().chain(extra) {
             self.check_node(s.node)?;
             if !(s.k.iter().all(|v| v.is_finite()) && s.c.iter().all(|v| v.is_finite())) {
                 return Err(RotorError::InvalidArgument {
@@ -271,6 +302,38 @@ impl Assembly {
             s.add_to(&mut k, &mut c);
         }
         Ok((k, c))
+    }
+
+    /// The tabulated supports' coefficients at spin speed Ω (rad/s), in model order, and
+    /// whether any table was extrapolated (Ω outside its speeds).
+    pub fn tabulated_at(&self, speed_rad_s: f64) -> (Vec<SupportCoefficients>, bool) {
+        let mut extrapolated = false;
+        let out = self
+            .tabulated
+            .iter()
+            .map(|t| {
+                let v = t.table.at(speed_rad_s);
+                extrapolated |= v.extrapolated;
+                SupportCoefficients {
+                    node: t.node,
+                    k: Matrix2::new(v.k[0][0], v.k[0][1], v.k[1][0], v.k[1][1]),
+                    c: Matrix2::new(v.c[0][0], v.c[0][1], v.c[1][0], v.c[1][1]),
+                }
+            })
+            .collect();
+        (out, extrapolated)
+    }
+
+    /// The DOFs not constrained by a pinned support, ascending (all DOFs without pinned
+    /// supports).
+    pub fn free_dofs(&self) -> Vec<usize> {
+        (0..self.n_dof())
+            .filter(|&d| {
+                let (node, local) = (d / DOF_PER_NODE, d % DOF_PER_NODE);
+                !(self.pinned.binary_search(&node).is_ok()
+                    && (local == Dof::X as usize || local == Dof::Y as usize))
+            })
+            .collect()
     }
 
     /// The 2 × n mapping B_i of eq. 3 from a force (F_x, F_y) at `node` to the DOFs:

@@ -8,6 +8,7 @@
 //! * [`element`] — the Timoshenko element (eqs. 1–2), [`disk`] — rigid disks;
 //! * [`assembly`] — global M, K_s, G, C_s, supports, load vectors, eq. 4 slopes,
 //!   static condensation;
+//! * [`support_table`] — linear supports tabulated over speed;
 //! * [`eig`] — the state-space quadratic eigen-solve (faer), [`modal`] — modes, whirl,
 //!   cMAC (eq. 18).
 
@@ -18,14 +19,17 @@ pub mod element;
 pub mod error;
 pub mod modal;
 pub mod model;
+pub mod support_table;
+mod write;
 
 pub use assembly::{
     dof, solve_static, Assembly, Condensation, Dof, JournalSupport, LinearSupportAt,
-    SupportCoefficients, DOF_PER_NODE,
+    SupportCoefficients, TabulatedSupportAt, DOF_PER_NODE,
 };
 pub use eig::{quadratic_eigen, quadratic_eigen_reduced, Complex64, QuadraticEigen};
 pub use element::TimoshenkoElement;
 pub use error::{ModelError, RotorError};
+pub use support_table::{TabulatedSupport, TableValue};
 pub use modal::{cmac, modal_analysis, ModalAnalysis, ModalMethod, Mode, Whirl};
 pub use model::{
     Cavitation, Disk, EndLoad, Groove, JournalBearing, LinearSupport, Material, RotorModel,

@@ -100,8 +100,17 @@ pub fn modal_analysis(
     method: ModalMethod,
 ) -> Result<ModalAnalysis, RotorError> {
     let (k, c) = asm.system_matrices(speed_rad_s, extra)?;
-    let eig = match method {
-        ModalMethod::Full => quadratic_eigen(&asm.m, &c, &k, true)?,
+    // Pinned supports: solve on the free DOFs, then put the zero x, y back into the shapes.
+    let free = asm.free_dofs();
+    let pinned = free.len() < asm.n_dof();
+    let sub = |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |p, q| a[(free[p], free[q])]);
+    let (m, c, k) = if pinned {
+        (sub(&asm.m), sub(&c), sub(&k))
+    } else {
+        (asm.m.clone(), c, k)
+    };
+    let mut eig = match method {
+        ModalMethod::Full => quadratic_eigen(&m, &c, &k, true)?,
         ModalMethod::Reduced { n_basis } => {
             if n_basis == 0 {
                 return Err(RotorError::InvalidArgument {
@@ -115,6 +124,7 @@ pub fn modal_analysis(
                 .linear_supports
                 .iter()
                 .map(|s| s.node)
+                .chain(asm.tabulated.iter().map(|s| s.node))
                 .chain(extra.iter().map(|s| s.node))
                 .collect();
             nodes.sort_unstable();
@@ -122,10 +132,20 @@ pub fn modal_analysis(
             let dofs: Vec<usize> = nodes
                 .iter()
                 .flat_map(|&nd| [dof(nd, Dof::X), dof(nd, Dof::Y)])
+                .filter_map(|d| free.binary_search(&d).ok())
                 .collect();
-            quadratic_eigen_reduced(&asm.m, &c, &k, n_basis, &dofs, true)?
+            quadratic_eigen_reduced(&m, &c, &k, n_basis, &dofs, true)?
         }
     };
+    if pinned {
+        if let Some(v) = eig.vectors.take() {
+            let mut full = DMatrix::zeros(asm.n_dof(), v.ncols());
+            for (p, &d) in free.iter().enumerate() {
+                full.row_mut(d).copy_from(&v.row(p));
+            }
+            eig.vectors = Some(full);
+        }
+    }
     Ok(ModalAnalysis {
         speed_rad_s,
         scale: eig.scale,

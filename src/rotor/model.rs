@@ -15,6 +15,7 @@ use toml::Spanned;
 use super::disk::annulus_inertia_of_mass;
 use super::element::TimoshenkoElement;
 use super::error::ModelError;
+use super::support_table::TabulatedSupport;
 
 /// The default rig, rigs/three-disk-four-support.toml (see docs/rig.md), embedded so that
 /// the wasm build needs no file system.
@@ -125,6 +126,12 @@ pub struct JournalBearing {
 pub enum SupportKind {
     /// Given stiffness and damping.
     Linear(LinearSupport),
+    /// Stiffness and damping as tables over spin speed, interpolated linearly
+    /// ([`TabulatedSupport`]).
+    Tabulated(TabulatedSupport),
+    /// A rigid (pinned) support: x = y = 0 at the node, rotations free. The analyses
+    /// eliminate the two DOFs exactly (no penalty spring).
+    Pinned,
     /// A hydrodynamic journal bearing; its coefficients come from the film solve at the
     /// coupled equilibrium.
     Journal(JournalBearing),
@@ -285,7 +292,7 @@ impl RotorModel {
             .enumerate()
             .filter_map(|(i, s)| match &s.kind {
                 SupportKind::Journal(j) => Some((i, s, j)),
-                SupportKind::Linear(_) => None,
+                _ => None,
             })
             .collect()
     }
@@ -388,6 +395,8 @@ impl RotorModel {
                         non_negative(&key(cnames[a][a]), l.c[a][a])?;
                     }
                 }
+                SupportKind::Tabulated(t) => t.validate(key)?,
+                SupportKind::Pinned => {}
                 SupportKind::Journal(j) => {
                     positive(&key("diameter"), j.diameter)?;
                     positive(&key("length"), j.length)?;
@@ -566,20 +575,29 @@ struct RawSupport {
     z: Option<S<f64>>,
     #[serde(rename = "type")]
     kind: S<String>,
-    kxx: Option<S<f64>>,
-    kxy: Option<S<f64>>,
-    kyx: Option<S<f64>>,
-    kyy: Option<S<f64>>,
-    cxx: Option<S<f64>>,
-    cxy: Option<S<f64>>,
-    cyx: Option<S<f64>>,
-    cyy: Option<S<f64>>,
+    kxx: Option<S<RawCoef>>,
+    kxy: Option<S<RawCoef>>,
+    kyx: Option<S<RawCoef>>,
+    kyy: Option<S<RawCoef>>,
+    cxx: Option<S<RawCoef>>,
+    cxy: Option<S<RawCoef>>,
+    cyx: Option<S<RawCoef>>,
+    cyy: Option<S<RawCoef>>,
+    speeds: Option<S<Vec<f64>>>,
     diameter: Option<S<f64>>,
     length: Option<S<f64>>,
     clearance: Option<S<f64>>,
     viscosity: Option<S<f64>>,
     cavitation: Option<S<String>>,
     grooves: Option<S<Vec<S<Vec<f64>>>>>,
+}
+
+/// A linear-support coefficient: one number, or a table (one value per `speeds` entry).
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawCoef {
+    One(f64),
+    Table(Vec<f64>),
 }
 
 #[derive(Deserialize)]
@@ -664,6 +682,61 @@ impl Ctx<'_> {
             }
         }
     }
+}
+
+/// A `type = "linear"` support: constant coefficients, or tables over `speeds` (rad/s)
+/// where each coefficient is one number (constant) or one value per speed.
+fn linear_support(
+    ctx: &mut Ctx<'_>,
+    prefix: &str,
+    span: Range<usize>,
+    keys: &[(&str, &Option<S<RawCoef>>); 8],
+    speeds: &Option<S<Vec<f64>>>,
+) -> Result<SupportKind, ModelError> {
+    let key = |k: &str| format!("{prefix}.{k}");
+    let n = speeds.as_ref().map(|s| s.get_ref().len());
+    let mut cols: Vec<Vec<f64>> = Vec::with_capacity(8);
+    for (k, o) in keys {
+        match o {
+            None => {
+                ctx.spans.insert(key(k), (key(k), span.clone()));
+                cols.push(vec![0.0; n.unwrap_or(1)]);
+            }
+            Some(x) => {
+                ctx.record(&key(k), x);
+                match (x.get_ref(), n) {
+                    (RawCoef::One(v), n) => cols.push(vec![*v; n.unwrap_or(1)]),
+                    (RawCoef::Table(_), None) => {
+                        return Err(ctx.err(key(k), x.span(), format!("a table of `{k}` values needs `speeds` (rad/s), one value per speed")));
+                    }
+                    (RawCoef::Table(t), Some(n)) if t.len() != n => {
+                        return Err(ctx.err(
+                            key(k),
+                            x.span(),
+                            format!("{} values for {n} speeds: give one value per speed", t.len()),
+                        ));
+                    }
+                    (RawCoef::Table(t), Some(_)) => cols.push(t.clone()),
+                }
+            }
+        }
+    }
+    let at = |j: usize, c: usize| [[cols[c][j], cols[c + 1][j]], [cols[c + 2][j], cols[c + 3][j]]];
+    Ok(match speeds {
+        None => SupportKind::Linear(LinearSupport {
+            k: at(0, 0),
+            c: at(0, 4),
+        }),
+        Some(sp) => {
+            ctx.record(&key("speeds"), sp);
+            let n = sp.get_ref().len();
+            SupportKind::Tabulated(TabulatedSupport {
+                speeds_rad_s: sp.get_ref().clone(),
+                k: (0..n).map(|j| at(j, 0)).collect(),
+                c: (0..n).map(|j| at(j, 4)).collect(),
+            })
+        }
+    })
 }
 
 fn line_col(src: &str, offset: usize) -> (usize, usize) {
@@ -1209,7 +1282,7 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
         } else if let Some(z) = &s.z {
             ctx.record_as(&key("node"), &key("z"), z);
         }
-        let linear_keys: [(&str, &Option<S<f64>>); 8] = [
+        let linear_keys: [(&str, &Option<S<RawCoef>>); 8] = [
             ("kxx", &s.kxx),
             ("kxy", &s.kxy),
             ("kyx", &s.kyx),
@@ -1236,23 +1309,30 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
                         format!("`{k}` belongs to `type = \"journal\"`, not to a linear support"),
                     ));
                 }
-                let mut v = [0.0; 8];
-                for (j, (k, o)) in linear_keys.iter().enumerate() {
-                    if let Some(x) = o {
-                        ctx.record(&key(k), x);
-                        v[j] = *x.get_ref();
-                    } else {
-                        ctx.spans.insert(key(k), (key(k), span.clone()));
-                    }
+                linear_support(ctx, &prefix, span.clone(), &linear_keys, &s.speeds)?
+            }
+            "pinned" => {
+                let stray = journal_spans
+                    .iter()
+                    .map(|(k, sp)| (*k, sp.clone()))
+                    .chain(linear_keys.iter().map(|(k, o)| (*k, o.as_ref().map(|v| v.span()))))
+                    .chain([("speeds", s.speeds.as_ref().map(|v| v.span()))])
+                    .find(|(_, sp)| sp.is_some());
+                if let Some((k, Some(sp))) = stray {
+                    return Err(ctx.err(
+                        key(k),
+                        sp,
+                        format!("`{k}` does not apply to a pinned (rigid) support"),
+                    ));
                 }
-                SupportKind::Linear(LinearSupport {
-                    k: [[v[0], v[1]], [v[2], v[3]]],
-                    c: [[v[4], v[5]], [v[6], v[7]]],
-                })
+                SupportKind::Pinned
             }
             "journal" => {
                 if let Some((k, Some(x))) = linear_keys.iter().find(|(_, o)| o.is_some()) {
                     return Err(ctx.err(key(k), x.span(), format!("`{k}` belongs to `type = \"linear\"`; a journal's coefficients come from the film solve")));
+                }
+                if let Some(sp) = &s.speeds {
+                    return Err(ctx.err(key("speeds"), sp.span(), "`speeds` belongs to a tabulated `type = \"linear\"` support"));
                 }
                 let req = |k: &str, o: &Option<S<f64>>| -> Result<f64, ModelError> {
                     o.as_ref().map(|v| *v.get_ref()).ok_or_else(|| {
@@ -1326,7 +1406,7 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
                     key("type"),
                     s.kind.span(),
                     format!(
-                        "unknown support type \"{other}\" (expected \"linear\" or \"journal\")"
+                        "unknown support type \"{other}\" (expected \"linear\", \"pinned\" or \"journal\")"
                     ),
                 ));
             }
@@ -1340,7 +1420,7 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
                     .count()
                     + 1
             ),
-            SupportKind::Linear(_) => format!("S{}", i + 1),
+            _ => format!("S{}", i + 1),
         };
         supports.push(Support {
             name: s.name.clone().unwrap_or(default_name),
