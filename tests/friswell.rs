@@ -301,3 +301,70 @@ fn rayleigh_damping_gives_the_proportional_damping_ratio() {
         assert!((md.damping_ratio - want).abs() < 1e-9 + 1e-6 * want, "{} vs {want}", md.damping_ratio);
     }
 }
+
+fn run_cli(args: &[&str]) -> Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rotorlab"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn the_cli_gives_campbell_unbalance_bode_orbits_and_flags_extrapolation_on_linear_models() {
+    let dir = std::env::temp_dir().join(format!("rotorlab-linear-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let ex = dir.join("rotor_example.toml");
+    let ex_s = ex.to_str().unwrap();
+    let imported = import_ross(include_str!("fixtures/ross/rotor_example.toml"), "ex").unwrap();
+    std::fs::write(&ex, imported.model.to_toml_string()).unwrap();
+    let c = run_cli(&[
+        "campbell", "--model", ex_s, "--speeds", "0:500:50", "--speed-unit", "rad/s", "--json",
+    ]);
+    assert_eq!(c["source"], "linear supports");
+    let got = floats(&c["critical_speeds_rad_s"]);
+    let want = floats(&reference("rotor_example")["critical_speeds_rad_s"]);
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!((g - w).abs() < 1e-3 * w, "{g} vs {w}");
+    }
+    assert!(c["extrapolated_rpm"].as_array().unwrap().is_empty());
+    // Unbalance: Bode CSV, SVG plots, orbits at 2500 rpm.
+    let csv = dir.join("bode.csv");
+    let svg = dir.join("svg");
+    let u = run_cli(&[
+        "unbalance", "--model", ex_s, "--speeds", "100:4000:40", "--unbalance", "2:1e-4:0",
+        "--nodes", "2,4", "--orbit-speed", "2500", "--csv", csv.to_str().unwrap(),
+        "--svg-dir", svg.to_str().unwrap(), "--json",
+    ]);
+    let orbits = u["orbits"].as_array().unwrap();
+    assert_eq!(orbits.len(), 2);
+    for o in orbits {
+        assert!(o["major_m"].as_f64().unwrap() >= o["minor_m"].as_f64().unwrap());
+        assert_eq!(o["points"].as_array().unwrap().len(), 72);
+        assert!(o["whirl"] == "Forward" || o["whirl"] == "Backward");
+    }
+    let table = std::fs::read_to_string(&csv).unwrap();
+    assert!(table.starts_with("speed_rpm,speed_rad_s,node,x_amp_m"));
+    assert_eq!(table.lines().count(), 1 + 40 * 2);
+    for f in ["bode-amplitude.svg", "bode-phase.svg", "orbits.svg"] {
+        let s = std::fs::read_to_string(svg.join(f)).unwrap();
+        assert!(s.starts_with("<svg") && s.contains("node 2"), "{f}");
+    }
+    // A table model beyond its speeds: flagged.
+    let tab = dir.join("tab.toml");
+    let t = import_ross(include_str!("fixtures/ross/tabulated_bearings.toml"), "t").unwrap();
+    std::fs::write(&tab, t.model.to_toml_string()).unwrap();
+    let c = run_cli(&[
+        "campbell", "--model", tab.to_str().unwrap(), "--speeds", "0:600:13", "--speed-unit",
+        "rad/s", "--json",
+    ]);
+    let ex_rpm = floats(&c["extrapolated_rpm"]);
+    assert!(!ex_rpm.is_empty() && ex_rpm.iter().all(|&s| rpm_to_rad_s(s) > 500.0), "{ex_rpm:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
