@@ -153,7 +153,9 @@ fn book_examples_critical_speeds_match_ross_and_lie_on_the_1x_line() {
         assert_eq!(got.len(), want.len(), "{name}: {got:?} vs {want:?}");
         for ((s, res), w) in got.iter().zip(&want) {
             let ours = rpm_to_rad_s(*s);
-            println!("{name}: critical ROSS {w:.4} rotorlab {ours:.4} rad/s, |f − Ω|/Ω = {res:.1e}");
+            println!(
+                "{name}: critical ROSS {w:.4} rotorlab {ours:.4} rad/s, |f − Ω|/Ω = {res:.1e}"
+            );
             assert!((ours - w).abs() < 1e-3 * w, "{name}: {ours} vs {w}");
             assert!(*res < 1e-6, "{name}: residual {res}");
         }
@@ -209,7 +211,10 @@ fn unbalance_response_of_example_5_9_5_matches_ross() {
             for (k, (a, b)) in ours.iter().zip(&theirs).enumerate() {
                 let rel = (a - b).abs() / b;
                 if k % 8 == 0 {
-                    println!("node {} {axis} {:.0} rpm: ROSS {b:.4e} rotorlab {a:.4e} m ({rel:.1e})", n.node, rpm[k]);
+                    println!(
+                        "node {} {axis} {:.0} rpm: ROSS {b:.4e} rotorlab {a:.4e} m ({rel:.1e})",
+                        n.node, rpm[k]
+                    );
                 }
                 worst = worst.max(rel);
             }
@@ -226,8 +231,12 @@ fn pinned_supports_are_the_limit_of_stiff_springs_and_need_no_penalty() {
     let a = Assembly::new(&pinned).unwrap();
     let b = Assembly::new(&stiff).unwrap();
     assert_eq!(a.free_dofs().len(), a.n_dof() - 4);
-    let fa = modal_analysis(&a, 0.0, &[], ModalMethod::Full).unwrap().modes;
-    let fb = modal_analysis(&b, 0.0, &[], ModalMethod::Full).unwrap().modes;
+    let fa = modal_analysis(&a, 0.0, &[], ModalMethod::Full)
+        .unwrap()
+        .modes;
+    let fb = modal_analysis(&b, 0.0, &[], ModalMethod::Full)
+        .unwrap()
+        .modes;
     for j in 0..6 {
         let (x, y) = (fa[j].frequency_hz, fb[j].frequency_hz);
         assert!((x - y).abs() < 1e-4 * x, "mode {j}: {x} vs {y}");
@@ -270,14 +279,20 @@ type = "pinned"
     )
     .unwrap();
     let asm = Assembly::new(&m).unwrap();
-    let modes = modal_analysis(&asm, 0.0, &[], ModalMethod::Full).unwrap().modes;
+    let modes = modal_analysis(&asm, 0.0, &[], ModalMethod::Full)
+        .unwrap()
+        .modes;
     let (e, rho, d, l): (f64, f64, f64, f64) = (211e9, 7810.0, 0.05, 1.5);
     let ei = e * std::f64::consts::PI * d.powi(4) / 64.0;
     let ra = rho * std::f64::consts::PI * d * d / 4.0;
     let f1 = (std::f64::consts::PI / l).powi(2) * (ei / ra).sqrt() / std::f64::consts::TAU;
     // Shear and rotary inertia lower the Timoshenko value slightly (≈ 0.1 % here).
     let rel = (modes[0].frequency_hz - f1) / f1;
-    assert!(rel < 0.0 && rel > -3e-3, "{} vs {f1}: {rel:.2e}", modes[0].frequency_hz);
+    assert!(
+        rel < 0.0 && rel > -3e-3,
+        "{} vs {f1}: {rel:.2e}",
+        modes[0].frequency_hz
+    );
 }
 
 #[test]
@@ -298,7 +313,11 @@ fn rayleigh_damping_gives_the_proportional_damping_ratio() {
     {
         let w = md.natural_frequency_hz * std::f64::consts::TAU;
         let want = alpha / (2.0 * w) + beta * w / 2.0;
-        assert!((md.damping_ratio - want).abs() < 1e-9 + 1e-6 * want, "{} vs {want}", md.damping_ratio);
+        assert!(
+            (md.damping_ratio - want).abs() < 1e-9 + 1e-6 * want,
+            "{} vs {want}",
+            md.damping_ratio
+        );
     }
 }
 
@@ -324,7 +343,14 @@ fn the_cli_gives_campbell_unbalance_bode_orbits_and_flags_extrapolation_on_linea
     let imported = import_ross(include_str!("fixtures/ross/rotor_example.toml"), "ex").unwrap();
     std::fs::write(&ex, imported.model.to_toml_string()).unwrap();
     let c = run_cli(&[
-        "campbell", "--model", ex_s, "--speeds", "0:500:50", "--speed-unit", "rad/s", "--json",
+        "campbell",
+        "--model",
+        ex_s,
+        "--speeds",
+        "0:500:50",
+        "--speed-unit",
+        "rad/s",
+        "--json",
     ]);
     assert_eq!(c["source"], "linear supports");
     let got = floats(&c["critical_speeds_rad_s"]);
@@ -338,9 +364,22 @@ fn the_cli_gives_campbell_unbalance_bode_orbits_and_flags_extrapolation_on_linea
     let csv = dir.join("bode.csv");
     let svg = dir.join("svg");
     let u = run_cli(&[
-        "unbalance", "--model", ex_s, "--speeds", "100:4000:40", "--unbalance", "2:1e-4:0",
-        "--nodes", "2,4", "--orbit-speed", "2500", "--csv", csv.to_str().unwrap(),
-        "--svg-dir", svg.to_str().unwrap(), "--json",
+        "unbalance",
+        "--model",
+        ex_s,
+        "--speeds",
+        "100:4000:40",
+        "--unbalance",
+        "2:1e-4:0",
+        "--nodes",
+        "2,4",
+        "--orbit-speed",
+        "2500",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg-dir",
+        svg.to_str().unwrap(),
+        "--json",
     ]);
     let orbits = u["orbits"].as_array().unwrap();
     assert_eq!(orbits.len(), 2);
@@ -361,10 +400,19 @@ fn the_cli_gives_campbell_unbalance_bode_orbits_and_flags_extrapolation_on_linea
     let t = import_ross(include_str!("fixtures/ross/tabulated_bearings.toml"), "t").unwrap();
     std::fs::write(&tab, t.model.to_toml_string()).unwrap();
     let c = run_cli(&[
-        "campbell", "--model", tab.to_str().unwrap(), "--speeds", "0:600:13", "--speed-unit",
-        "rad/s", "--json",
+        "campbell",
+        "--model",
+        tab.to_str().unwrap(),
+        "--speeds",
+        "0:600:13",
+        "--speed-unit",
+        "rad/s",
+        "--json",
     ]);
     let ex_rpm = floats(&c["extrapolated_rpm"]);
-    assert!(!ex_rpm.is_empty() && ex_rpm.iter().all(|&s| rpm_to_rad_s(s) > 500.0), "{ex_rpm:?}");
+    assert!(
+        !ex_rpm.is_empty() && ex_rpm.iter().all(|&s| rpm_to_rad_s(s) > 500.0),
+        "{ex_rpm:?}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

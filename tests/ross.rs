@@ -167,7 +167,10 @@ fn magnetic_bearings_are_refused_naming_the_bearing() {
 fn coaxial_rotors_are_refused_naming_the_element() {
     let (tag, reason) = unsupported_tag(import_ross(COAX, "coax"));
     assert!(!tag.is_empty());
-    assert!(reason.contains("second") || reason.contains("links"), "{reason}");
+    assert!(
+        reason.contains("second") || reason.contains("links"),
+        "{reason}"
+    );
 }
 
 #[test]
@@ -193,7 +196,10 @@ fn unsupported_element_data_give_typed_errors_naming_the_tag() {
         ),
         // A tilting-pad bearing (a ROSS class rotorlab lacks).
         (
-            ROTOR_EXAMPLE.replace("[\"BearingElement_Bearing 1\"]", "[\"TiltingPad_Bearing 1\"]"),
+            ROTOR_EXAMPLE.replace(
+                "[\"BearingElement_Bearing 1\"]",
+                "[\"TiltingPad_Bearing 1\"]",
+            ),
             "Bearing 1",
             "TiltingPad",
         ),
@@ -232,13 +238,19 @@ fn corrupt_files_give_typed_errors() {
         }
         other => panic!("{other:?}"),
     }
-    match import_ross(&ROTOR_EXAMPLE.replacen("m = 32.58972765304033", "m = \"heavy\"", 1), "x") {
+    match import_ross(
+        &ROTOR_EXAMPLE.replacen("m = 32.58972765304033", "m = \"heavy\"", 1),
+        "x",
+    ) {
         Err(RossError::Corrupt { entry, .. }) => assert!(entry.contains("Disk 0"), "{entry}"),
         other => panic!("{other:?}"),
     }
     // A disk that is not a rigid body is rejected by the model's own rules.
     assert!(matches!(
-        import_ross(&ROTOR_EXAMPLE.replacen("Ip = 0.32956362089137037", "Ip = 3.0", 1), "x"),
+        import_ross(
+            &ROTOR_EXAMPLE.replacen("Ip = 0.32956362089137037", "Ip = 3.0", 1),
+            "x"
+        ),
         Err(RossError::Invalid(_))
     ));
 }
@@ -281,7 +293,10 @@ fn the_cli_converts_both_ways() {
         .unwrap();
     assert!(st.success());
     let model = RotorModel::from_toml_str(&std::fs::read_to_string(&model_out).unwrap()).unwrap();
-    assert_eq!(model, import_ross(ROTOR_EXAMPLE, "rotor_example").unwrap().model);
+    assert_eq!(
+        model,
+        import_ross(ROTOR_EXAMPLE, "rotor_example").unwrap().model
+    );
     let ross_out = dir.join("back.toml");
     let st = std::process::Command::new(bin)
         .args(["export-ross", model_out.to_str().unwrap(), "--out"])

@@ -133,7 +133,10 @@ fn run_inner(args: &CampbellArgs) -> Result<(), String> {
             .collect(),
         extrapolated_rpm: extrapolated_rpm(
             &setup.asm,
-            speeds.iter().copied().chain(criticals.iter().map(|c| c.speed_rpm)),
+            speeds
+                .iter()
+                .copied()
+                .chain(criticals.iter().map(|c| c.speed_rpm)),
         ),
         critical_speeds: criticals,
         max_inter_branch_cmac: c.max_inter_branch_cmac,

@@ -150,8 +150,8 @@ impl Setup {
         let (model, method) = if a.full {
             (DynamicModel::full(&asm), "full".to_string())
         } else {
-            let m = DynamicModel::craig_bampton(&asm, a.cb_modes, &[])
-                .map_err(|e| e.to_string())?;
+            let m =
+                DynamicModel::craig_bampton(&asm, a.cb_modes, &[]).map_err(|e| e.to_string())?;
             let s = format!(
                 "craig-bampton ({} modes, {} coordinates)",
                 a.cb_modes,
@@ -188,8 +188,7 @@ impl Setup {
                 TableSource::new(t, &rig.assembly, load_n, clamp).map_err(|e| e.to_string())?,
             ),
             None => Box::new(
-                LiveSource::new(rig, load_n, PointOptions::default())
-                    .map_err(|e| e.to_string())?,
+                LiveSource::new(rig, load_n, PointOptions::default()).map_err(|e| e.to_string())?,
             ),
         })
     }

@@ -36,7 +36,8 @@ fn run_inner(args: &ImportRossArgs) -> Result<(), String> {
         .input
         .file_stem()
         .map_or("rotor".into(), |s| s.to_string_lossy().into_owned());
-    let imported = import_ross(&src, &stem).map_err(|e| format!("{}: {e}", args.input.display()))?;
+    let imported =
+        import_ross(&src, &stem).map_err(|e| format!("{}: {e}", args.input.display()))?;
     let mut text = format!(
         "# Imported by rotorlab import-ross from {}\n",
         args.input.display()
@@ -48,7 +49,9 @@ fn run_inner(args: &ImportRossArgs) -> Result<(), String> {
     text.push('\n');
     text.push_str(&imported.model.to_toml_string());
     match &args.out {
-        Some(p) => std::fs::write(p, text).map_err(|e| format!("cannot write {}: {e}", p.display())),
+        Some(p) => {
+            std::fs::write(p, text).map_err(|e| format!("cannot write {}: {e}", p.display()))
+        }
         None => {
             print!("{text}");
             Ok(())

@@ -89,14 +89,21 @@ fn bode_csv(r: &UnbalanceResponse) -> String {
 }
 
 fn write_svg(dir: &std::path::Path, name: &str, data: &LineChartData) -> Result<(), String> {
-    let (svg, _) = render_svg(900, 560, |area| draw_line_chart(area, data, &Style::default()))
-        .map_err(|e| format!("{name}: {e}"))?;
+    let (svg, _) = render_svg(900, 560, |area| {
+        draw_line_chart(area, data, &Style::default())
+    })
+    .map_err(|e| format!("{name}: {e}"))?;
     let p = dir.join(name);
     std::fs::write(&p, svg).map_err(|e| format!("cannot write {}: {e}", p.display()))
 }
 
 /// bode-amplitude.svg (log |X|, |Y|), bode-phase.svg and orbits.svg.
-fn plots(dir: &std::path::Path, r: &UnbalanceResponse, orbits: &[Orbit], at: Option<f64>) -> Result<(), String> {
+fn plots(
+    dir: &std::path::Path,
+    r: &UnbalanceResponse,
+    orbits: &[Orbit],
+    at: Option<f64>,
+) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let per_node = |amplitude: bool| {
         let mut out = Vec::new();
@@ -109,7 +116,12 @@ fn plots(dir: &std::path::Path, r: &UnbalanceResponse, orbits: &[Orbit], at: Opt
             for (axis, v, kind) in [("x", x, SeriesKind::Line), ("y", y, SeriesKind::Dashed)] {
                 out.push(Series {
                     label: format!("node {} {axis}", n.node),
-                    points: r.speeds_rpm.iter().copied().zip(v.iter().copied()).collect(),
+                    points: r
+                        .speeds_rpm
+                        .iter()
+                        .copied()
+                        .zip(v.iter().copied())
+                        .collect(),
                     kind,
                 });
             }
@@ -143,7 +155,12 @@ fn plots(dir: &std::path::Path, r: &UnbalanceResponse, orbits: &[Orbit], at: Opt
                 .iter()
                 .map(|o| Series {
                     label: format!("node {} ({:?})", o.node, o.whirl).to_lowercase(),
-                    points: o.points.iter().copied().chain(o.points.first().copied()).collect(),
+                    points: o
+                        .points
+                        .iter()
+                        .copied()
+                        .chain(o.points.first().copied())
+                        .collect(),
                     kind: SeriesKind::Line,
                 })
                 .collect(),
@@ -222,9 +239,7 @@ fn run_inner(args: &UnbalanceArgs) -> Result<(), String> {
     let mut src = setup.source(args.load_n, !args.common.no_clamp)?;
     let r = unbalance_response(&setup.model, src.as_mut(), &speeds, &unbalances, &nodes)
         .map_err(|e| e.to_string())?;
-    let orbit_rpm = args
-        .orbit_speed
-        .map(|s| args.common.speed_unit.to_rpm(s));
+    let orbit_rpm = args.orbit_speed.map(|s| args.common.speed_unit.to_rpm(s));
     let orbits: Vec<Orbit> = match orbit_rpm {
         None => Vec::new(),
         Some(s) => {
@@ -234,17 +249,21 @@ fn run_inner(args: &UnbalanceArgs) -> Result<(), String> {
                 .iter()
                 .map(|n| {
                     let c = |a: f64, p: f64| Complex64::from_polar(a, p.to_radians());
-                    orbit(n.node, c(n.x_amp_m[0], n.x_phase_deg[0]), c(n.y_amp_m[0], n.y_phase_deg[0]), 72)
+                    orbit(
+                        n.node,
+                        c(n.x_amp_m[0], n.x_phase_deg[0]),
+                        c(n.y_amp_m[0], n.y_phase_deg[0]),
+                        72,
+                    )
                 })
                 .collect()
         }
     };
-    let extrapolated = super::dyn_common::extrapolated_rpm(
-        &setup.asm,
-        speeds.iter().copied().chain(orbit_rpm),
-    );
+    let extrapolated =
+        super::dyn_common::extrapolated_rpm(&setup.asm, speeds.iter().copied().chain(orbit_rpm));
     if let Some(p) = &args.csv {
-        std::fs::write(p, bode_csv(&r)).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        std::fs::write(p, bode_csv(&r))
+            .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
     if let Some(d) = &args.svg_dir {
         plots(d, &r, &orbits, orbit_rpm)?;

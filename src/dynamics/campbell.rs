@@ -208,10 +208,7 @@ pub(crate) fn check_speeds(speeds_rpm: &[f64]) -> Result<(), DynamicsError> {
     }
     for (i, &s) in speeds_rpm.iter().enumerate() {
         if !(s.is_finite() && s >= 0.0) {
-            return Err(invalid(
-                "speeds",
-                format!("{s} rpm is not finite and ≥ 0"),
-            ));
+            return Err(invalid("speeds", format!("{s} rpm is not finite and ≥ 0")));
         }
         if i > 0 && s <= speeds_rpm[i - 1] {
             return Err(invalid("speeds", "must be strictly increasing"));

@@ -99,7 +99,11 @@ mod tests {
         let o = orbit(0, c(1.0, 0.0), c(0.0, 3.0), 360);
         assert_eq!(o.whirl, OrbitWhirl::Backward);
         assert!((o.major_m - 3.0).abs() < 1e-12 && (o.minor_m - 1.0).abs() < 1e-12);
-        assert!((o.major_angle_deg.abs() - 90.0).abs() < 1e-9, "{}", o.major_angle_deg);
+        assert!(
+            (o.major_angle_deg.abs() - 90.0).abs() < 1e-9,
+            "{}",
+            o.major_angle_deg
+        );
         let rmax = o.points.iter().map(|p| p.0.hypot(p.1)).fold(0.0, f64::max);
         assert!((rmax - 3.0).abs() < 1e-9);
     }

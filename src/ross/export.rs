@@ -50,7 +50,13 @@ fn unique(used: &mut BTreeSet<String>, class: &str, tag: &str) -> (String, Strin
     (format!("{class}_{t}"), t)
 }
 
-fn bearing_table(node: usize, tag: &str, freq: Option<&[f64]>, k: &[Coeff2], c: &[Coeff2]) -> Table {
+fn bearing_table(
+    node: usize,
+    tag: &str,
+    freq: Option<&[f64]>,
+    k: &[Coeff2],
+    c: &[Coeff2],
+) -> Table {
     let mut t = Table::new();
     insert(&mut t, "n", Value::Integer(node as i64));
     let names = [["kxx", "kxy"], ["kyx", "kyy"]];

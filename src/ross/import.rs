@@ -22,14 +22,50 @@ pub struct Imported {
 }
 
 const BEARING_KEYS: [&str; 22] = [
-    "n", "n_link", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy", "kzz", "czz", "mxx",
-    "mxy", "myx", "myy", "mzz", "frequency", "tag", "scale_factor", "color", "seal_leakage",
+    "n",
+    "n_link",
+    "kxx",
+    "kxy",
+    "kyx",
+    "kyy",
+    "cxx",
+    "cxy",
+    "cyx",
+    "cyy",
+    "kzz",
+    "czz",
+    "mxx",
+    "mxy",
+    "myx",
+    "myy",
+    "mzz",
+    "frequency",
+    "tag",
+    "scale_factor",
+    "color",
+    "seal_leakage",
 ];
 const SHAFT_KEYS: [&str; 16] = [
-    "L", "idl", "odl", "idr", "odr", "n", "axial_force", "torque", "shear_effects",
-    "rotary_inertia", "gyroscopic", "shear_method_calc", "tag", "alpha", "beta", "material",
+    "L",
+    "idl",
+    "odl",
+    "idr",
+    "odr",
+    "n",
+    "axial_force",
+    "torque",
+    "shear_effects",
+    "rotary_inertia",
+    "gyroscopic",
+    "shear_method_calc",
+    "tag",
+    "alpha",
+    "beta",
+    "material",
 ];
-const AMB_KEYS: [&str; 8] = ["kp_pid", "ki_pid", "kd_pid", "g0", "i0", "ag", "k_amp", "k_sense"];
+const AMB_KEYS: [&str; 8] = [
+    "kp_pid", "ki_pid", "kd_pid", "g0", "i0", "ag", "k_amp", "k_sense",
+];
 
 /// One `<Class>_<tag>` entry.
 struct Entry<'a> {
@@ -96,14 +132,13 @@ impl Entry<'_> {
             Some(Value::Array(a)) if !a.is_empty() => a
                 .iter()
                 .map(|v| {
-                    number(v).ok_or_else(|| {
-                        self.corrupt(format!("`{key}` must hold finite numbers"))
-                    })
+                    number(v)
+                        .ok_or_else(|| self.corrupt(format!("`{key}` must hold finite numbers")))
                 })
                 .collect(),
-            Some(v) => number(v)
-                .map(|x| vec![x])
-                .ok_or_else(|| self.corrupt(format!("`{key}` must be a number or an array of numbers"))),
+            Some(v) => number(v).map(|x| vec![x]).ok_or_else(|| {
+                self.corrupt(format!("`{key}` must be a number or an array of numbers"))
+            }),
         }
     }
 
@@ -201,7 +236,10 @@ fn read_shaft(e: &Entry<'_>, warn: &mut Warnings) -> Result<Shaft, RossError> {
     match e.get("shear_method_calc") {
         None => {}
         Some(Value::String(s)) if s == "cowper" => {}
-        Some(v) => warn.add("shear coefficient by Cowper's formula instead of ROSS's", &format!("{} ({v})", e.tag)),
+        Some(v) => warn.add(
+            "shear coefficient by Cowper's formula instead of ROSS's",
+            &format!("{} ({v})", e.tag),
+        ),
     }
     let (idl, odl) = (e.num("idl")?, e.num("odl")?);
     let (idr, odr) = (e.num_or("idr", idl)?, e.num_or("odr", odl)?);
@@ -229,7 +267,10 @@ struct Warnings(BTreeMap<String, Vec<String>>);
 
 impl Warnings {
     fn add(&mut self, what: &str, tag: &str) {
-        self.0.entry(what.to_string()).or_default().push(tag.to_string());
+        self.0
+            .entry(what.to_string())
+            .or_default()
+            .push(tag.to_string());
     }
 
     fn lines(self) -> Vec<String> {
@@ -498,7 +539,11 @@ fn shaft_damping(
     if first.alpha == 0.0 && first.beta == 0.0 {
         return Ok(StructuralDamping::None);
     }
-    if first.alpha != 0.0 && others.iter().any(|e| e.class == "DiskElement" || e.class == "PointMass") {
+    if first.alpha != 0.0
+        && others
+            .iter()
+            .any(|e| e.class == "DiskElement" || e.class == "PointMass")
+    {
         warn.add(
             "α of the shaft elements' damping applied to the whole mass matrix, disks included (ROSS: the shaft elements only)",
             "all shaft elements",
@@ -521,7 +566,10 @@ fn point_mass(e: &Entry<'_>, node: usize, warn: &mut Warnings) -> Result<Disk, R
         )));
     }
     if e.num_or("mz", mx)? != mx {
-        warn.add("axial mass mz of point masses dropped (lateral model)", &e.tag);
+        warn.add(
+            "axial mass mz of point masses dropped (lateral model)",
+            &e.tag,
+        );
     }
     Ok(Disk {
         name: e.tag.clone(),
@@ -550,7 +598,10 @@ fn bearing(e: &Entry<'_>, warn: &mut Warnings) -> Result<SupportKind, RossError>
     }
     for key in ["kzz", "czz", "mzz"] {
         if e.series(key)?.iter().any(|&v| v != 0.0) {
-            warn.add("axial coefficients kzz, czz, mzz dropped (lateral model)", &e.tag);
+            warn.add(
+                "axial coefficients kzz, czz, mzz dropped (lateral model)",
+                &e.tag,
+            );
             break;
         }
     }

@@ -29,9 +29,9 @@ pub use assembly::{
 pub use eig::{quadratic_eigen, quadratic_eigen_reduced, Complex64, QuadraticEigen};
 pub use element::TimoshenkoElement;
 pub use error::{ModelError, RotorError};
-pub use support_table::{TabulatedSupport, TableValue};
 pub use modal::{cmac, modal_analysis, ModalAnalysis, ModalMethod, Mode, Whirl};
 pub use model::{
     Cavitation, Disk, EndLoad, Groove, JournalBearing, LinearSupport, Material, RotorModel,
     ShaftSegment, StructuralDamping, Support, SupportKind, DEFAULT_RIG_TOML, GRAVITY,
 };
+pub use support_table::{TableValue, TabulatedSupport};

@@ -103,7 +103,8 @@ pub fn modal_analysis(
     // Pinned supports: solve on the free DOFs, then put the zero x, y back into the shapes.
     let free = asm.free_dofs();
     let pinned = free.len() < asm.n_dof();
-    let sub = |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |p, q| a[(free[p], free[q])]);
+    let sub =
+        |a: &DMatrix<f64>| DMatrix::from_fn(free.len(), free.len(), |p, q| a[(free[p], free[q])]);
     let (m, c, k) = if pinned {
         (sub(&asm.m), sub(&c), sub(&k))
     } else {

@@ -713,7 +713,10 @@ fn linear_support(
                         return Err(ctx.err(
                             key(k),
                             x.span(),
-                            format!("{} values for {n} speeds: give one value per speed", t.len()),
+                            format!(
+                                "{} values for {n} speeds: give one value per speed",
+                                t.len()
+                            ),
                         ));
                     }
                     (RawCoef::Table(t), Some(_)) => cols.push(t.clone()),
@@ -721,7 +724,12 @@ fn linear_support(
             }
         }
     }
-    let at = |j: usize, c: usize| [[cols[c][j], cols[c + 1][j]], [cols[c + 2][j], cols[c + 3][j]]];
+    let at = |j: usize, c: usize| {
+        [
+            [cols[c][j], cols[c + 1][j]],
+            [cols[c + 2][j], cols[c + 3][j]],
+        ]
+    };
     Ok(match speeds {
         None => SupportKind::Linear(LinearSupport {
             k: at(0, 0),
@@ -1315,7 +1323,11 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
                 let stray = journal_spans
                     .iter()
                     .map(|(k, sp)| (*k, sp.clone()))
-                    .chain(linear_keys.iter().map(|(k, o)| (*k, o.as_ref().map(|v| v.span()))))
+                    .chain(
+                        linear_keys
+                            .iter()
+                            .map(|(k, o)| (*k, o.as_ref().map(|v| v.span()))),
+                    )
                     .chain([("speeds", s.speeds.as_ref().map(|v| v.span()))])
                     .find(|(_, sp)| sp.is_some());
                 if let Some((k, Some(sp))) = stray {
@@ -1332,7 +1344,11 @@ fn convert(raw: RawModel, ctx: &mut Ctx) -> Result<RotorModel, ModelError> {
                     return Err(ctx.err(key(k), x.span(), format!("`{k}` belongs to `type = \"linear\"`; a journal's coefficients come from the film solve")));
                 }
                 if let Some(sp) = &s.speeds {
-                    return Err(ctx.err(key("speeds"), sp.span(), "`speeds` belongs to a tabulated `type = \"linear\"` support"));
+                    return Err(ctx.err(
+                        key("speeds"),
+                        sp.span(),
+                        "`speeds` belongs to a tabulated `type = \"linear\"` support",
+                    ));
                 }
                 let req = |k: &str, o: &Option<S<f64>>| -> Result<f64, ModelError> {
                     o.as_ref().map(|v| *v.get_ref()).ok_or_else(|| {

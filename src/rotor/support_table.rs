@@ -90,7 +90,10 @@ impl TabulatedSupport {
     pub fn validate(&self, key: impl Fn(&str) -> String) -> Result<(), ModelError> {
         let n = self.speeds_rad_s.len();
         if n == 0 {
-            return Err(ModelError::new(key("speeds"), "the table needs at least one speed"));
+            return Err(ModelError::new(
+                key("speeds"),
+                "the table needs at least one speed",
+            ));
         }
         for (name, len) in [("kxx", self.k.len()), ("cxx", self.c.len())] {
             if len != n {
@@ -160,7 +163,13 @@ mod tests {
     #[test]
     fn interpolates_linearly_between_and_at_table_speeds() {
         let t = table();
-        for (s, k) in [(0.0, 1e6), (50.0, 1.5e6), (100.0, 2e6), (200.0, 4e6), (300.0, 6e6)] {
+        for (s, k) in [
+            (0.0, 1e6),
+            (50.0, 1.5e6),
+            (100.0, 2e6),
+            (200.0, 4e6),
+            (300.0, 6e6),
+        ] {
             let v = t.at(s);
             assert!((v.k[0][0] - k).abs() < 1e-6 * k, "{s}: {:?}", v.k);
             assert!((v.k[1][1] - 2.0 * k).abs() < 1e-6 * k);

@@ -12,7 +12,10 @@ const K_KEYS: [[&str; 2]; 2] = [["kxx", "kxy"], ["kyx", "kyy"]];
 const C_KEYS: [[&str; 2]; 2] = [["cxx", "cxy"], ["cyx", "cyy"]];
 
 fn table(entries: impl IntoIterator<Item = (&'static str, Value)>) -> Table {
-    entries.into_iter().map(|(k, v)| (k.to_string(), v)).collect()
+    entries
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v))
+        .collect()
 }
 
 fn put_matrix(t: &mut Table, keys: &[[&str; 2]; 2], m: &Coeff2) {
@@ -41,7 +44,10 @@ impl RotorModel {
     pub fn to_toml_string(&self) -> String {
         let mut root = Table::new();
         root.insert("name".into(), Value::String(self.name.clone()));
-        root.insert("description".into(), Value::String(self.description.clone()));
+        root.insert(
+            "description".into(),
+            Value::String(self.description.clone()),
+        );
         root.insert("gravity".into(), Value::Boolean(self.gravity));
         let materials: Table = self
             .materials
@@ -64,7 +70,10 @@ impl RotorModel {
                     ("length", Value::Float(s.length)),
                     ("od", Value::Float(s.od)),
                     ("id", Value::Float(s.id)),
-                    ("material", Value::String(self.materials[s.material].name.clone())),
+                    (
+                        "material",
+                        Value::String(self.materials[s.material].name.clone()),
+                    ),
                     ("n", Value::Integer(s.n as i64)),
                 ]))
             })
