@@ -10,6 +10,7 @@ use rotorlab::dynamics::{
     campbell, rpm_to_rad_s, unbalance_response, CampbellOptions, DynamicModel, Unbalance,
     WithSupportTables,
 };
+use rotorlab::limits::MAX_SUPPORT_STIFFNESS_RATIO;
 use rotorlab::ross::import_ross;
 use rotorlab::rotor::{modal_analysis, Assembly, ModalMethod, RotorModel};
 use serde_json::Value;
@@ -227,9 +228,14 @@ fn unbalance_response_of_example_5_9_5_matches_ross() {
 #[test]
 fn pinned_supports_are_the_limit_of_stiff_springs_and_need_no_penalty() {
     let pinned = book_rotor("type = \"pinned\"");
-    let stiff = book_rotor("type = \"linear\"\nkxx = 1e12\nkyy = 1e12");
     let a = Assembly::new(&pinned).unwrap();
+    // The stiffest spring a model may hold (rotorlab::limits::MAX_SUPPORT_STIFFNESS_RATIO
+    // times the shaft's lateral stiffness scale, docs/limits.md): 1e12 N/m is refused on this
+    // shaft, ~1e11 N/m is allowed.
+    let k = MAX_SUPPORT_STIFFNESS_RATIO * a.shaft_stiffness_scale();
+    let stiff = book_rotor(&format!("type = \"linear\"\nkxx = {k:e}\nkyy = {k:e}"));
     let b = Assembly::new(&stiff).unwrap();
+    assert!(Assembly::new(&book_rotor("type = \"linear\"\nkxx = 1e12\nkyy = 1e12")).is_err());
     assert_eq!(a.free_dofs().len(), a.n_dof() - 4);
     let fa = modal_analysis(&a, 0.0, &[], ModalMethod::Full)
         .unwrap()

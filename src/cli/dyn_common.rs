@@ -7,13 +7,15 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use rotorlab::database::LookupTable;
+use rotorlab::database::{check_model, LookupTable};
 use rotorlab::dynamics::{
-    linspace, rpm_to_rad_s, session::SESSION_CB_MODES, CampbellOptions, CoefficientSource,
-    DynamicModel, LiveSource, TableSource, WithSupportTables,
+    rpm_to_rad_s, BranchOptions, CampbellOptions, CoefficientSource, DynamicModel, LiveSource,
+    TableSource, WithSupportTables,
 };
 use rotorlab::equilibrium::{PointOptions, Rig};
+use rotorlab::limits::MAX_MODES;
 use rotorlab::rotor::{Assembly, RotorModel};
+use rotorlab::view::SESSION_CB_MODES;
 
 /// Unit of `--speeds`.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,31 +63,36 @@ pub struct DynArgs {
     /// Unit of the `--speeds` range: rpm or rad/s (outputs give rpm, and rad/s beside it).
     #[arg(long, value_name = "UNIT", value_enum, default_value = "rpm")]
     pub speed_unit: SpeedUnit,
+    /// Use a --db whose rig fingerprint differs from the model's (for experts: e.g. a model
+    /// file edited in a way that does not change the bearings). Bearing names must still match.
+    #[arg(long)]
+    pub ignore_fingerprint: bool,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
 }
 
-/// Parses START:STOP:COUNT into COUNT equally spaced values.
+/// Parses `--loads`/`--speeds` START:STOP:COUNT into COUNT equally spaced values, checked
+/// before allocation (see [`super::args::parse_range`]).
 pub fn parse_range(what: &str, spec: &str) -> Result<Vec<f64>, String> {
-    let bad =
-        || format!("--{what} must look like START:STOP:COUNT (e.g. 1000:8000:141), got `{spec}`");
-    let parts: Vec<&str> = spec.split(':').collect();
-    if parts.len() != 3 {
-        return Err(bad());
+    use super::args::Quantity;
+    match what {
+        "loads" => super::args::parse_range(what, spec, Quantity::Load, "0:30:31"),
+        _ => super::args::parse_range(what, spec, Quantity::Speed, "1000:8000:141"),
     }
-    let a: f64 = parts[0].trim().parse().map_err(|_| bad())?;
-    let b: f64 = parts[1].trim().parse().map_err(|_| bad())?;
-    let n: usize = parts[2].trim().parse().map_err(|_| bad())?;
-    linspace(a, b, n).map_err(|e| format!("--{what}: {e}"))
 }
 
-/// `--speeds` START:STOP:COUNT in `--speed-unit`, as rpm.
+/// `--speeds` START:STOP:COUNT in `--speed-unit`, as rpm; the ends are checked against
+/// the speed limit again in rpm (a rad/s value is 60/2π times smaller).
 pub fn parse_speeds(a: &DynArgs, spec: &str) -> Result<Vec<f64>, String> {
-    Ok(parse_range("speeds", spec)?
+    let rpm: Vec<f64> = parse_range("speeds", spec)?
         .into_iter()
         .map(|v| a.speed_unit.to_rpm(v))
-        .collect())
+        .collect();
+    for end in [rpm.first(), rpm.last()].into_iter().flatten() {
+        super::args::speed("speeds (in rpm)", *end)?;
+    }
+    Ok(rpm)
 }
 
 /// The speeds (rpm) at which some tabulated support of `asm` is extrapolated.
@@ -120,16 +127,14 @@ pub struct Setup {
 impl Setup {
     /// Reads the model and database and builds the eigen-model.
     pub fn new(a: &DynArgs) -> Result<Self, String> {
-        let (model_name, rotor) = match &a.model {
-            Some(p) => {
-                let src = std::fs::read_to_string(p)
-                    .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
-                let m =
-                    RotorModel::from_toml_str(&src).map_err(|e| format!("{}: {e}", p.display()))?;
-                (p.display().to_string(), m)
-            }
-            None => ("default rig".to_string(), RotorModel::default_rig()),
-        };
+        let rotor = super::args::read_model(a.model.as_deref())?;
+        let model_name = a
+            .model
+            .as_ref()
+            .map_or("default rig".to_string(), |p| p.display().to_string());
+        let hint = "the default is enough for the lowest modes";
+        super::args::count("cb-modes", a.cb_modes, MAX_MODES, hint)?;
+        super::args::count("branches", a.branches, MAX_MODES, hint)?;
         let asm = Assembly::new(&rotor).map_err(|e| e.to_string())?;
         let rig = if asm.journals.is_empty() {
             if a.db.is_some() {
@@ -140,11 +145,15 @@ impl Setup {
             Some(Rig::new(rotor.clone(), None).map_err(|e| e.to_string())?)
         };
         let table = match &a.db {
-            Some(p) => Some(
-                crate::cli::db::read_database(p)?
-                    .lookup_table()
-                    .map_err(|e| format!("{}: {e}", p.display()))?,
-            ),
+            Some(p) => {
+                let db = crate::cli::db::read_database(p)?;
+                check_model(&db, &rotor, a.ignore_fingerprint)
+                    .map_err(|e| format!("{}: {e}", p.display()))?;
+                Some(
+                    db.lookup_table()
+                        .map_err(|e| format!("{}: {e}", p.display()))?,
+                )
+            }
             None => None,
         };
         let (model, method) = if a.full {
@@ -167,7 +176,10 @@ impl Setup {
             model,
             table,
             options: CampbellOptions {
-                n_branches: a.branches.max(1),
+                branches: BranchOptions {
+                    n_branches: a.branches.max(1),
+                    ..BranchOptions::default()
+                },
                 ..CampbellOptions::default()
             },
             method,
@@ -180,6 +192,7 @@ impl Setup {
         load_n: f64,
         clamp: bool,
     ) -> Result<Box<dyn CoefficientSource + '_>, String> {
+        let load_n = super::args::load("load-n", load_n)?;
         let Some(rig) = &self.rig else {
             return Ok(Box::new(WithSupportTables::linear(&self.asm)));
         };

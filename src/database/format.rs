@@ -29,6 +29,10 @@ pub const FORMAT_VERSION: u32 = 1;
 /// Size of the fixed header.
 const FIXED_HEADER: usize = 76;
 
+/// Largest field-table length a reader accepts (version 1 writes 20; later versions may add
+/// optional fields, which this reader skips).
+const MAX_FIELDS: usize = 1024;
+
 /// Element type of a field.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 pub enum FieldDtype {
@@ -411,6 +415,15 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             "{n_records} records, but shard {shard} of {n_loads} loads × {n_speeds} speeds holds {expected_records}"
         ));
     }
+    // Limits before anything is allocated (docs/limits.md).
+    super::check_dimensions(
+        n_loads.into(),
+        n_speeds.into(),
+        n_records.into(),
+        n_bearings.into(),
+    )?;
+    crate::limits::check_count("field count", n_fields.into(), MAX_FIELDS, "")
+        .map_err(DbError::TooLarge)?;
 
     let description = r.str(u64::from(description_len), "description")?;
     let mut bearing_names = Vec::new();
@@ -430,37 +443,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
     validate_axis(Axis::Load, &loads)?;
     validate_axis(Axis::Speed, &speeds)?;
 
-    let mut table = Vec::new();
-    for k in 0..n_fields {
-        let what = format!("field table entry {k}");
-        let len = r.u8(&what)?;
-        let name = r.str(u64::from(len), &what)?;
-        let len = r.u8(&what)?;
-        let unit = r.str(u64::from(len), &what)?;
-        let dtype_code = r.u8(&what)?;
-        let scope_code = r.u8(&what)?;
-        let offset = r.u64(&what)?;
-        let stride = r.u32(&what)?;
-        let bad = |reason: String| DbError::BadFieldTable {
-            field: name.clone(),
-            reason,
-        };
-        let dtype = FieldDtype::from_code(dtype_code)
-            .ok_or_else(|| bad(format!("unknown type code {dtype_code}")))?;
-        let scope = FieldScope::from_code(scope_code)
-            .ok_or_else(|| bad(format!("unknown scope code {scope_code}")))?;
-        if table.iter().any(|f: &FieldDesc| f.name == name) {
-            return Err(bad("listed twice".into()));
-        }
-        table.push(FieldDesc {
-            name,
-            unit,
-            dtype,
-            scope,
-            offset,
-            stride,
-        });
-    }
+    let table = read_field_table(&mut r, n_fields)?;
     let pad_start = r.pos;
     let pad = r.take((align8(pad_start) - pad_start) as u64, "padding")?;
     if pad.iter().any(|&b| b != 0) {
@@ -480,6 +463,60 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
         });
     }
 
+    let located = locate_required_fields(&table, n_records, n_bearings, payload.len())?;
+    let states = decode_states(payload, &located, n_records as usize, n_bearings as usize)?;
+    let db = Database::from_parts(meta, loads, speeds, shard, states);
+    for (i, j, state) in db.cells() {
+        check_finite(state, i, j)?;
+    }
+    Ok(db)
+}
+
+/// The field table: `n_fields` entries (name, unit, type, scope, offset, stride).
+fn read_field_table(r: &mut Reader, n_fields: u32) -> Result<Vec<FieldDesc>, DbError> {
+    let mut table = Vec::new();
+    let mut field_names = std::collections::HashSet::new();
+    for k in 0..n_fields {
+        let what = format!("field table entry {k}");
+        let len = r.u8(&what)?;
+        let name = r.str(u64::from(len), &what)?;
+        let len = r.u8(&what)?;
+        let unit = r.str(u64::from(len), &what)?;
+        let dtype_code = r.u8(&what)?;
+        let scope_code = r.u8(&what)?;
+        let offset = r.u64(&what)?;
+        let stride = r.u32(&what)?;
+        let bad = |reason: String| DbError::BadFieldTable {
+            field: name.clone(),
+            reason,
+        };
+        let dtype = FieldDtype::from_code(dtype_code)
+            .ok_or_else(|| bad(format!("unknown type code {dtype_code}")))?;
+        let scope = FieldScope::from_code(scope_code)
+            .ok_or_else(|| bad(format!("unknown scope code {scope_code}")))?;
+        if !field_names.insert(name.clone()) {
+            return Err(bad("listed twice".into()));
+        }
+        table.push(FieldDesc {
+            name,
+            unit,
+            dtype,
+            scope,
+            offset,
+            stride,
+        });
+    }
+    Ok(table)
+}
+
+/// Where each of [`required_fields`] is in a payload of `payload_len` bytes, checked against
+/// the table (type, scope, unit, stride, extent).
+fn locate_required_fields(
+    table: &[FieldDesc],
+    n_records: u32,
+    n_bearings: u32,
+    payload_len: usize,
+) -> Result<Vec<Located>, DbError> {
     // Resolve the required fields against the table.
     let n_entries = u64::from(n_records) * u64::from(n_bearings);
     let mut located = Vec::new();
@@ -513,7 +550,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             .and_then(|x| x.checked_add(f.offset))
             .and_then(|x| x.checked_add(dtype.size()));
         match end {
-            Some(end) if end <= payload.len() as u64 => {}
+            Some(end) if end <= payload_len as u64 => {}
             _ => return Err(bad("elements extend beyond the payload".into())),
         }
         located.push(Located {
@@ -521,7 +558,16 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             stride: f.stride as usize,
         });
     }
+    Ok(located)
+}
 
+/// The `n_records` state records of `nb` bearings each from the located fields.
+fn decode_states(
+    payload: &[u8],
+    located: &[Located],
+    n_records: usize,
+    nb: usize,
+) -> Result<Vec<StateRecord>, DbError> {
     let at = |f: usize, e: usize, size: usize| {
         let o = located[f].offset + e * located[f].stride;
         &payload[o..o + size]
@@ -545,9 +591,8 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
         }
     };
 
-    let nb = n_bearings as usize;
-    let mut states = Vec::with_capacity(n_records as usize);
-    for s in 0..n_records as usize {
+    let mut states = Vec::with_capacity(n_records);
+    for s in 0..n_records {
         let mut bearings = Vec::with_capacity(nb);
         for b in 0..nb {
             let e = s * nb + b;
@@ -565,11 +610,7 @@ fn decode_body(body: &[u8]) -> Result<Database, DbError> {
             bearings,
         });
     }
-    let db = Database::from_parts(meta, loads, speeds, shard, states);
-    for (i, j, state) in db.cells() {
-        check_finite(state, i, j)?;
-    }
-    Ok(db)
+    Ok(states)
 }
 
 #[cfg(test)]

@@ -20,12 +20,14 @@
 pub mod build;
 mod error;
 mod format;
+mod identity;
 mod lambda;
 mod lookup;
 mod shard;
 
 pub use error::{Axis, DbError};
 pub use format::{FieldDesc, FieldDtype, FieldScope, FORMAT_VERSION, MAGIC};
+pub use identity::check_model;
 pub use lambda::{
     flexible_deformation_index, inclination_term, lambda_rms, lambda_rms_bootstrap, ClusterSums,
     LambdaRms, SplitMix64, DEFAULT_BOOTSTRAP_SAMPLES, DEFAULT_BOOTSTRAP_SEED,
@@ -89,21 +91,21 @@ pub struct BearingRecord {
     /// Damping C_ij = −∂F_i/∂ẋ_j, row-major, N·s/m (eq. 16).
     pub c: [[f64; 2]; 2],
     /// Eccentricity ratio ε = e/C (eq. 5).
-    pub eps: f64,
+    pub eccentricity: f64,
     /// Attitude angle φ = atan2(η, ξ), rad (eq. 5).
-    pub phi: f64,
+    pub attitude_rad: f64,
     /// Inclination angle γ, rad (eq. 5).
-    pub gamma: f64,
+    pub inclination_rad: f64,
     /// Inclination azimuth α, rad (eq. 5).
-    pub alpha: f64,
+    pub inclination_azimuth_rad: f64,
     /// Dimensionless inclination term q_r = (L_b / 2C) tan γ (eq. 6).
     pub q_r: f64,
     /// Flexible-deformation index M_r = √(ε² + (λ q_r)²) at the database's λ (eq. 6).
     pub m_r: f64,
     /// Peak film pressure, Pa.
-    pub p_max: f64,
+    pub pressure_max_pa: f64,
     /// Minimum film thickness (tilted edges included), m.
-    pub h_min: f64,
+    pub film_min_m: f64,
     /// Whether this bearing's entry is valid (equilibrium and coefficient extraction succeeded).
     /// Only meaningful in a converged state; see [`StateRecord::is_valid`].
     pub converged: bool,
@@ -119,8 +121,22 @@ impl BearingRecord {
     pub fn values(&self) -> [f64; N_BEARING_SCALARS] {
         let (k, c) = (&self.k, &self.c);
         [
-            k[0][0], k[0][1], k[1][0], k[1][1], c[0][0], c[0][1], c[1][0], c[1][1], self.eps,
-            self.phi, self.gamma, self.alpha, self.q_r, self.m_r, self.p_max, self.h_min,
+            k[0][0],
+            k[0][1],
+            k[1][0],
+            k[1][1],
+            c[0][0],
+            c[0][1],
+            c[1][0],
+            c[1][1],
+            self.eccentricity,
+            self.attitude_rad,
+            self.inclination_rad,
+            self.inclination_azimuth_rad,
+            self.q_r,
+            self.m_r,
+            self.pressure_max_pa,
+            self.film_min_m,
         ]
     }
 
@@ -129,14 +145,14 @@ impl BearingRecord {
         BearingRecord {
             k: [[v[0], v[1]], [v[2], v[3]]],
             c: [[v[4], v[5]], [v[6], v[7]]],
-            eps: v[8],
-            phi: v[9],
-            gamma: v[10],
-            alpha: v[11],
+            eccentricity: v[8],
+            attitude_rad: v[9],
+            inclination_rad: v[10],
+            inclination_azimuth_rad: v[11],
             q_r: v[12],
             m_r: v[13],
-            p_max: v[14],
-            h_min: v[15],
+            pressure_max_pa: v[14],
+            film_min_m: v[15],
             converged,
         }
     }
@@ -210,21 +226,23 @@ impl DatabaseMeta {
     }
 
     fn validate(&self) -> Result<(), DbError> {
-        if !(self.lambda.is_finite() && self.lambda > 0.0) {
+        if crate::limits::check_lambda("λ", self.lambda).is_err() {
             return Err(DbError::BadLambda(self.lambda));
         }
         let bad = |what: String| Err(DbError::BadBearingNames { what });
         if self.bearing_names.is_empty() {
             return bad("no bearings".into());
         }
-        if self.bearing_names.len() > u32::MAX as usize {
-            return bad("too many bearings".into());
-        }
+        check_bearing_count(self.bearing_names.len() as u64)?;
+        let mut seen = std::collections::HashSet::with_capacity(self.bearing_names.len());
         for (b, name) in self.bearing_names.iter().enumerate() {
-            if name.is_empty() || name.len() > 255 {
-                return bad(format!("name {b} must be 1–255 bytes"));
+            if name.is_empty() || name.len() > crate::limits::MAX_NAME_BYTES {
+                return bad(format!(
+                    "name {b} must be 1–{} bytes",
+                    crate::limits::MAX_NAME_BYTES
+                ));
             }
-            if self.bearing_names[..b].contains(name) {
+            if !seen.insert(name.as_str()) {
                 return bad(format!("`{name}` repeated"));
             }
         }
@@ -235,6 +253,49 @@ impl DatabaseMeta {
         }
         Ok(())
     }
+}
+
+/// [`DbError::TooLarge`] beyond [`crate::limits::MAX_SUPPORTS`] bearings.
+pub(crate) fn check_bearing_count(n: u64) -> Result<(), DbError> {
+    crate::limits::check_count(
+        "bearing count",
+        u128::from(n),
+        crate::limits::MAX_SUPPORTS,
+        "",
+    )
+    .map_err(DbError::TooLarge)
+}
+
+/// [`DbError::TooLarge`] if an axis, the cells or the (cell, bearing) entries of a database
+/// exceed docs/limits.md (checked before anything is allocated).
+pub(crate) fn check_dimensions(
+    n_loads: u64,
+    n_speeds: u64,
+    n_cells: u64,
+    n_bearings: u64,
+) -> Result<(), DbError> {
+    use crate::limits::{check_count, MAX_AXIS_POINTS, MAX_CELLS, MAX_DB_ENTRIES};
+    let hint = "split the build into several databases";
+    check_bearing_count(n_bearings)?;
+    check_count("load count", n_loads.into(), MAX_AXIS_POINTS, hint)
+        .and_then(|()| check_count("speed count", n_speeds.into(), MAX_AXIS_POINTS, hint))
+        .and_then(|()| {
+            check_count(
+                "cell count (loads × speeds)",
+                n_cells.into(),
+                MAX_CELLS,
+                hint,
+            )
+        })
+        .and_then(|()| {
+            check_count(
+                "entry count (cells × bearings)",
+                u128::from(n_cells) * u128::from(n_bearings),
+                MAX_DB_ENTRIES,
+                hint,
+            )
+        })
+        .map_err(DbError::TooLarge)
 }
 
 /// The load × speed coefficient database (or one shard of it).
@@ -301,6 +362,12 @@ impl Database {
         let shard = Shard::new(shard.index, shard.count)?;
         shard.check_grid(speeds.len())?;
         let n = loads.len() * shard.n_columns(speeds.len());
+        check_dimensions(
+            loads.len() as u64,
+            speeds.len() as u64,
+            n as u64,
+            meta.bearing_names.len() as u64,
+        )?;
         let states = vec![StateRecord::unconverged(meta.bearing_names.len()); n];
         Ok(Database {
             meta,
@@ -505,7 +572,7 @@ impl Database {
                 let mut c = ClusterSums::default();
                 for (b, r) in s.bearings.iter().enumerate() {
                     if s.is_valid(b) {
-                        c.sum_eps2 += r.eps * r.eps;
+                        c.sum_eps2 += r.eccentricity * r.eccentricity;
                         c.sum_qr2 += r.q_r * r.q_r;
                         c.n_pairs += 1;
                     }
@@ -683,6 +750,6 @@ mod tests {
         assert_eq!(r.k[0][1], 1.5);
         assert_eq!(r.k_matrix()[(0, 1)], 1.5);
         assert_eq!(r.c_matrix()[(1, 0)], 6.5);
-        assert_eq!(r.h_min, 15.5);
+        assert_eq!(r.film_min_m, 15.5);
     }
 }

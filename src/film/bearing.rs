@@ -20,12 +20,33 @@ pub enum Cavitation {
 }
 
 impl Cavitation {
-    /// Parses `half-sommerfeld` or `reynolds` (the CLI spelling).
-    pub fn parse(name: &str) -> Option<Self> {
+    /// The names of the models, as model files, the CLI, the page and serde spell them.
+    pub const NAMES: [&'static str; 2] = ["half-sommerfeld", "reynolds"];
+
+    /// The name of the model (one of [`Cavitation::NAMES`]).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::HalfSommerfeld => Self::NAMES[0],
+            Self::Reynolds => Self::NAMES[1],
+        }
+    }
+}
+
+/// A cavitation model name that is not one of [`Cavitation::NAMES`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown cavitation model \"{0}\" (expected \"half-sommerfeld\" or \"reynolds\")")]
+pub struct UnknownCavitation(pub String);
+
+impl std::str::FromStr for Cavitation {
+    type Err = UnknownCavitation;
+
+    /// Parses `half-sommerfeld` or `reynolds` — the one parser of the names (model files,
+    /// CLI, page).
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
         match name {
-            "half-sommerfeld" => Some(Self::HalfSommerfeld),
-            "reynolds" => Some(Self::Reynolds),
-            _ => None,
+            "half-sommerfeld" => Ok(Self::HalfSommerfeld),
+            "reynolds" => Ok(Self::Reynolds),
+            _ => Err(UnknownCavitation(name.to_string())),
         }
     }
 }
@@ -213,6 +234,24 @@ impl Bearing {
                 reason: "must be smaller than the journal radius",
             });
         }
+        // Conditioning of the Reynolds matrix: its θ and z couplings scale as 1 and (D/L)²;
+        // outside [0.01, 100] one swamps the other in double precision (a diameter of 1e10 m
+        // with L = 15 mm made the matrix numerically indefinite).
+        let ld = self.length_m / self.diameter_m;
+        if !(1e-2..=1e2).contains(&ld) {
+            return Err(FilmError::InvalidParameter {
+                name: "length_m / diameter_m",
+                value: ld,
+                reason: "must lie in [0.01, 100] (plain journal bearings have L/D of 0.2 to 2)",
+            });
+        }
+        if self.clearance_m < 1e-6 * self.radius_m() {
+            return Err(FilmError::InvalidParameter {
+                name: "clearance_m / radius",
+                value: self.clearance_m / self.radius_m(),
+                reason: "must be at least 1e-6 (journal bearings have C/R of about 1e-3)",
+            });
+        }
         for groove in &self.grooves {
             if !groove.centre_rad.is_finite() {
                 return Err(FilmError::InvalidParameter {
@@ -231,6 +270,15 @@ impl Bearing {
                     reason: "must lie in (0, 2π)",
                 });
             }
+        }
+        let total: f64 = self.grooves.iter().map(|g| g.width_rad).sum();
+        if total >= 2.0 * PI {
+            return Err(FilmError::InvalidParameter {
+                name: "grooves (total width_rad)",
+                value: total,
+                reason:
+                    "must stay below 2π: grooves covering the whole circumference leave no film",
+            });
         }
         self.grid.validate()
     }
@@ -267,7 +315,13 @@ mod tests {
             .unwrap()
             .with_groove(0.0, 0.0);
         assert!(grooved.validate().is_err());
-        assert_eq!(Cavitation::parse("reynolds"), Some(Cavitation::Reynolds));
-        assert_eq!(Cavitation::parse("gumbel"), None);
+        assert_eq!("reynolds".parse(), Ok(Cavitation::Reynolds));
+        assert_eq!(
+            "gumbel".parse::<Cavitation>(),
+            Err(UnknownCavitation("gumbel".into()))
+        );
+        for name in Cavitation::NAMES {
+            assert_eq!(name.parse::<Cavitation>().unwrap().name(), name);
+        }
     }
 }

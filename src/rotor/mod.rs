@@ -17,6 +17,7 @@ pub mod disk;
 pub mod eig;
 pub mod element;
 pub mod error;
+mod limits;
 pub mod modal;
 pub mod model;
 pub mod support_table;

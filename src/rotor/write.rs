@@ -159,15 +159,19 @@ fn support_table(s: &super::model::Support) -> Value {
             t.insert("length".into(), Value::Float(j.length));
             t.insert("clearance".into(), Value::Float(j.clearance));
             t.insert("viscosity".into(), Value::Float(j.viscosity));
-            let cav = match j.cavitation {
-                super::model::Cavitation::HalfSommerfeld => "half-sommerfeld",
-                super::model::Cavitation::Reynolds => "reynolds",
-            };
-            t.insert("cavitation".into(), Value::String(cav.into()));
+            t.insert(
+                "cavitation".into(),
+                Value::String(j.cavitation.name().into()),
+            );
             let grooves = j
                 .grooves
                 .iter()
-                .map(|g| Value::Array(vec![Value::Float(g.centre_deg), Value::Float(g.width_deg)]))
+                .map(|g| {
+                    Value::Array(vec![
+                        Value::Float(degrees_of(g.centre_rad)),
+                        Value::Float(degrees_of(g.width_rad)),
+                    ])
+                })
                 .collect();
             t.insert("grooves".into(), Value::Array(grooves));
             "journal"
@@ -175,6 +179,18 @@ fn support_table(s: &super::model::Support) -> Value {
     };
     t.insert("type".into(), Value::String(kind.into()));
     Value::Table(t)
+}
+
+/// An angle in rad as the degrees the model file holds, chosen (within a few ULPs of
+/// `rad.to_degrees()`) so that the reader's `to_radians` gives `rad` back exactly.
+fn degrees_of(rad: f64) -> f64 {
+    let d = rad.to_degrees();
+    // Neighbouring floats of the same sign are neighbouring bit patterns.
+    [0i64, 1, -1, 2, -2]
+        .into_iter()
+        .map(|ulps| f64::from_bits(d.to_bits().wrapping_add_signed(ulps)))
+        .find(|c| c.to_radians() == rad)
+        .unwrap_or(d)
 }
 
 #[cfg(test)]
