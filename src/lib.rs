@@ -25,6 +25,8 @@
 //! * [`study`] — the paper's §3 study on a rig: data for Figs. 8–15 and the Markdown
 //!   report with SVG figures (`rotorlab study`).
 //! * [`limits`] — input limits and the shared checks of user-given numbers (docs/limits.md).
+//! * [`transient`] — the nonlinear transient of the rotor on its Reynolds films: journal
+//!   orbits, oil whirl limit cycles, spectra and run-up cascades.
 //! * [`web`] — the thin `#[wasm_bindgen]` facade used by the page in `www/`.
 //!
 //! Symbols follow the paper: ε eccentricity ratio, φ attitude angle, γ inclination angle,
@@ -39,6 +41,7 @@ pub mod plot;
 pub mod ross;
 pub mod rotor;
 pub mod study;
+pub mod transient;
 pub mod units;
 pub mod view;
 pub mod web;

@@ -14,6 +14,7 @@ mod import_ross;
 mod modal;
 mod study;
 mod track;
+mod transient;
 mod unbalance;
 
 #[derive(Parser)]
@@ -49,6 +50,8 @@ enum Command {
     Track(track::TrackArgs),
     /// Unbalance response: amplitude and phase versus speed at chosen nodes.
     Unbalance(unbalance::UnbalanceArgs),
+    /// Nonlinear transient on the Reynolds films: journal orbits, spectrum, run-up cascade.
+    Transient(transient::TransientArgs),
     /// The paper's §3 study on the default rig: Markdown report with SVG figures.
     Study(study::StudyArgs),
     /// Convert a rotor saved by ROSS 2.x (`Rotor.save`) into a rotorlab model file.
@@ -77,5 +80,6 @@ pub fn run() -> i32 {
         Command::Study(args) => study::run(&args),
         Command::ImportRoss(args) => import_ross::run(&args),
         Command::ExportRoss(args) => export_ross::run(&args),
+        Command::Transient(args) => transient::run(&args),
     }
 }
