@@ -422,3 +422,18 @@ fn the_cli_gives_campbell_unbalance_bode_orbits_and_flags_extrapolation_on_linea
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_transient_refuses_a_tabulated_support_instead_of_dropping_it() {
+    let t = import_ross(include_str!("fixtures/ross/tabulated_bearings.toml"), "t").unwrap();
+    let asm = Assembly::new(&t.model).unwrap();
+    let Err(e) = rotorlab::transient::TransientModel::linear(&asm, 8) else {
+        panic!("a tabulated support must be refused");
+    };
+    assert!(e.to_string().contains("tabulated over speed"), "{e}");
+    // Constant and pinned supports are taken.
+    let pinned = book_rotor("type = \"pinned\"");
+    assert!(
+        rotorlab::transient::TransientModel::linear(&Assembly::new(&pinned).unwrap(), 8).is_ok()
+    );
+}

@@ -187,6 +187,18 @@ impl TransientModel {
         n_modes: usize,
         disks: &[crate::rotor::Disk],
     ) -> Result<(Self, DMatrix<f64>), TransientError> {
+        // Speed-dependent (tabulated) supports would need their coefficients at every step
+        // of a run-up; refused rather than silently dropped.
+        if let Some(s) = asm.tabulated.first() {
+            return Err(invalid(
+                "model",
+                format!(
+                    "support `{}` is tabulated over speed; the transient takes constant linear, \
+                     pinned and journal supports only",
+                    s.name
+                ),
+            ));
+        }
         // The disks are retained too: the unbalance acts there and their orbits are outputs.
         let disk_nodes: Vec<usize> = disks.iter().map(|d| d.node).collect();
         let model = DynamicModel::craig_bampton(asm, n_modes, &disk_nodes)?;
