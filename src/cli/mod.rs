@@ -9,6 +9,8 @@ mod campbell;
 mod db;
 mod dyn_common;
 mod equilibrium;
+mod export_ross;
+mod import_ross;
 mod modal;
 mod study;
 mod track;
@@ -52,6 +54,10 @@ enum Command {
     Transient(transient::TransientArgs),
     /// The paper's §3 study on the default rig: Markdown report with SVG figures.
     Study(study::StudyArgs),
+    /// Convert a rotor saved by ROSS 2.x (`Rotor.save`) into a rotorlab model file.
+    ImportRoss(import_ross::ImportRossArgs),
+    /// Write a rotorlab model as a ROSS 2.x rotor file (`ross.Rotor.load`).
+    ExportRoss(export_ross::ExportRossArgs),
 }
 
 /// Runs the CLI and returns the process exit code.
@@ -72,6 +78,8 @@ pub fn run() -> i32 {
         Command::Track(args) => track::run(&args),
         Command::Unbalance(args) => unbalance::run(&args),
         Command::Study(args) => study::run(&args),
+        Command::ImportRoss(args) => import_ross::run(&args),
+        Command::ExportRoss(args) => export_ross::run(&args),
         Command::Transient(args) => transient::run(&args),
     }
 }

@@ -11,6 +11,7 @@
 //! One module per idea (each imports only those above it in this list):
 //! * [`error`] — the errors of the dynamic analyses;
 //! * [`sources`] — where K_oil, C_oil come from at a given speed;
+//! * [`support_tables`] — the model's speed-dependent linear supports added to a source;
 //! * [`model`] — the eigen-model: the full assembly or a Craig–Bampton reduction with the
 //!   journal DOFs retained, computed once and reused at every speed, and the per-speed modes;
 //! * [`mode`] — the one mode summary the results report (f, ζ, δ, whirl, shape);
@@ -23,7 +24,8 @@
 //! * [`campbell`] — the Campbell diagram, composing sweep, tracking, critical speeds and
 //!   labels;
 //! * [`tracking`] — continuation of the synchronous branches over the end load;
-//! * [`unbalance`] — steady-state unbalance response.
+//! * [`unbalance`] — steady-state unbalance response; [`orbit`] — a node's synchronous
+//!   orbit (axes, whirl sense).
 //!
 //! Nothing here knows of charts or the browser: the chart data and the page's session are
 //! built from these results in the presentation layer (`src/view/`).
@@ -37,8 +39,10 @@ pub mod error;
 pub mod labels;
 pub mod mode;
 pub mod model;
+pub mod orbit;
 pub mod participation;
 pub mod sources;
+pub mod support_tables;
 pub mod sweep;
 pub mod tracking;
 pub mod unbalance;
@@ -49,8 +53,10 @@ pub use critical::{refine_critical, CriticalOptions, CriticalSpeed};
 pub use error::DynamicsError;
 pub use mode::ModeSummary;
 pub use model::{cmac_mass, DynMode, DynamicModel, ModelKind};
+pub use orbit::{orbit, Orbit, OrbitWhirl};
 pub use participation::{participation, Participation};
 pub use sources::{CoefficientSource, FixedSource, JournalCoefficients, LiveSource, TableSource};
+pub use support_tables::WithSupportTables;
 pub use sweep::{linspace, rpm_to_rad_s};
 pub use tracking::{track_loads, LoadTracking, TrackOptions, TrackPoint, TrackedBranch};
 pub use unbalance::{unbalance_response, NodeResponse, Unbalance, UnbalanceResponse};

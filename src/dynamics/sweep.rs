@@ -10,17 +10,15 @@ use super::sources::{CoefficientSource, JournalCoefficients};
 
 pub use crate::units::rpm_to_rad_s;
 
-/// Checks a speed list: non-empty, finite, positive, strictly increasing.
+/// Checks a speed list: non-empty, finite, ≥ 0 (a standing rotor on linear supports is
+/// fine; journal sources reject Ω = 0 themselves), strictly increasing.
 pub(crate) fn check_speeds(speeds_rpm: &[f64]) -> Result<(), DynamicsError> {
     if speeds_rpm.is_empty() {
         return Err(invalid("speeds", "empty"));
     }
     for (i, &s) in speeds_rpm.iter().enumerate() {
-        if !(s.is_finite() && s > 0.0) {
-            return Err(invalid(
-                "speeds",
-                format!("{s} rpm is not finite and positive"),
-            ));
+        if !(s.is_finite() && s >= 0.0) {
+            return Err(invalid("speeds", format!("{s} rpm is not finite and ≥ 0")));
         }
         if i > 0 && s <= speeds_rpm[i - 1] {
             return Err(invalid("speeds", "must be strictly increasing"));
@@ -53,10 +51,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn speed_lists_must_be_positive_finite_and_increasing() {
+    fn speed_lists_must_be_non_negative_finite_and_increasing() {
         assert!(check_speeds(&[1000.0, 2000.0]).is_ok());
         assert!(check_speeds(&[]).is_err());
-        assert!(check_speeds(&[0.0, 1000.0]).is_err());
+        // A standing rotor (Ω = 0) on linear supports is analysed; journal sources refuse
+        // Ω = 0 themselves.
+        assert!(check_speeds(&[0.0, 1000.0]).is_ok());
+        assert!(check_speeds(&[-1.0, 1000.0]).is_err());
         assert!(check_speeds(&[1000.0, f64::NAN]).is_err());
         assert!(check_speeds(&[2000.0, 2000.0]).is_err());
     }

@@ -8,6 +8,7 @@
 //! * [`element`] — the Timoshenko element (eqs. 1–2), [`disk`] — rigid disks;
 //! * [`assembly`] — global M, K_s, G, C_s, supports, load vectors, eq. 4 slopes,
 //!   static condensation;
+//! * [`support_table`] — linear supports tabulated over speed;
 //! * [`eig`] — the state-space quadratic eigen-solve (faer), [`modal`] — modes, whirl,
 //!   cMAC (eq. 18).
 
@@ -19,10 +20,12 @@ pub mod error;
 mod limits;
 pub mod modal;
 pub mod model;
+pub mod support_table;
+mod write;
 
 pub use assembly::{
     dof, solve_static, Assembly, Condensation, Dof, JournalSupport, LinearSupportAt,
-    SupportCoefficients, DOF_PER_NODE,
+    SupportCoefficients, TabulatedSupportAt, DOF_PER_NODE,
 };
 pub use eig::{quadratic_eigen, quadratic_eigen_reduced, Complex64, QuadraticEigen};
 pub use element::TimoshenkoElement;
@@ -32,3 +35,4 @@ pub use model::{
     Cavitation, Disk, EndLoad, Groove, JournalBearing, LinearSupport, Material, RotorModel,
     ShaftSegment, StructuralDamping, Support, SupportKind, DEFAULT_RIG_TOML, GRAVITY,
 };
+pub use support_table::{TableValue, TabulatedSupport};

@@ -7,8 +7,11 @@ use std::ops::Range;
 use super::super::disk::annulus_inertia_of_mass;
 use super::super::error::ModelError;
 use super::mesh::{node_z, resolve_material, segments};
-use super::schema::{Ctx, RawDamping, RawDisk, RawEndLoad, RawMaterial, RawModel, RawSupport, S};
+use super::schema::{
+    Ctx, RawCoef, RawDamping, RawDisk, RawEndLoad, RawMaterial, RawModel, RawSupport, S,
+};
 use super::validate::{non_negative, positive};
+use super::TabulatedSupport;
 use super::{
     nearest_node, Cavitation, Disk, EndLoad, Groove, JournalBearing, LinearSupport, Material,
     RotorModel, StructuralDamping, Support, SupportKind, NODE_Z_TOLERANCE,
@@ -248,7 +251,7 @@ fn disk_inertias(
 }
 
 /// The eight coefficient keys of a linear support.
-fn linear_keys(s: &RawSupport) -> [(&'static str, &Option<S<f64>>); 8] {
+fn linear_keys(s: &RawSupport) -> [(&'static str, &Option<S<RawCoef>>); 8] {
     [
         ("kxx", &s.kxx),
         ("kxy", &s.kxy),
@@ -281,18 +284,21 @@ fn support(
     }
     let kind = match s.kind.get_ref().as_str() {
         "linear" => linear_support(ctx, &prefix, span, s)?,
+        "pinned" => pinned_support(ctx, &prefix, s)?,
         "journal" => journal_support(ctx, &prefix, span, s)?,
         other => {
             return Err(ctx.err(
                 key("type"),
                 s.kind.span(),
-                format!("unknown support type \"{other}\" (expected \"linear\" or \"journal\")"),
+                format!(
+                    "unknown support type \"{other}\" (expected \"linear\", \"pinned\" or \"journal\")"
+                ),
             ));
         }
     };
     let default_name = match kind {
         SupportKind::Journal(_) => format!("J{}", n_journals + 1),
-        SupportKind::Linear(_) => format!("S{}", i + 1),
+        _ => format!("S{}", i + 1),
     };
     Ok(Support {
         name: s.name.clone().unwrap_or(default_name),
@@ -308,34 +314,98 @@ fn linear_support(
     s: &RawSupport,
 ) -> Result<SupportKind, ModelError> {
     let key = |k: &str| format!("{prefix}.{k}");
-    let journal_spans: [(&str, Option<Range<usize>>); 6] = [
-        ("diameter", s.diameter.as_ref().map(|v| v.span())),
-        ("length", s.length.as_ref().map(|v| v.span())),
-        ("clearance", s.clearance.as_ref().map(|v| v.span())),
-        ("viscosity", s.viscosity.as_ref().map(|v| v.span())),
-        ("cavitation", s.cavitation.as_ref().map(|v| v.span())),
-        ("grooves", s.grooves.as_ref().map(|v| v.span())),
-    ];
-    if let Some((k, Some(sp))) = journal_spans.iter().find(|(_, sp)| sp.is_some()) {
+    if let Some((k, Some(sp))) = journal_spans(s).iter().find(|(_, sp)| sp.is_some()) {
         return Err(ctx.err(
             key(k),
             sp.clone(),
             format!("`{k}` belongs to `type = \"journal\"`, not to a linear support"),
         ));
     }
-    let mut v = [0.0; 8];
-    for (j, (k, o)) in linear_keys(s).iter().enumerate() {
-        if let Some(x) = o {
-            ctx.record(&key(k), x);
-            v[j] = *x.get_ref();
-        } else {
-            ctx.spans.insert(key(k), (key(k), span.clone()));
+    let speeds = &s.speeds;
+    let n = speeds.as_ref().map(|s| s.get_ref().len());
+    let mut cols: Vec<Vec<f64>> = Vec::with_capacity(8);
+    for (k, o) in linear_keys(s) {
+        match o {
+            None => {
+                ctx.spans.insert(key(k), (key(k), span.clone()));
+                cols.push(vec![0.0; n.unwrap_or(1)]);
+            }
+            Some(x) => {
+                ctx.record(&key(k), x);
+                match (x.get_ref(), n) {
+                    (RawCoef::One(v), n) => cols.push(vec![*v; n.unwrap_or(1)]),
+                    (RawCoef::Table(_), None) => {
+                        return Err(ctx.err(key(k), x.span(), format!("a table of `{k}` values needs `speeds` (rad/s), one value per speed")));
+                    }
+                    (RawCoef::Table(t), Some(n)) if t.len() != n => {
+                        return Err(ctx.err(
+                            key(k),
+                            x.span(),
+                            format!(
+                                "{} values for {n} speeds: give one value per speed",
+                                t.len()
+                            ),
+                        ));
+                    }
+                    (RawCoef::Table(t), Some(_)) => cols.push(t.clone()),
+                }
+            }
         }
     }
-    Ok(SupportKind::Linear(LinearSupport {
-        k: [[v[0], v[1]], [v[2], v[3]]],
-        c: [[v[4], v[5]], [v[6], v[7]]],
-    }))
+    let at = |j: usize, c: usize| {
+        [
+            [cols[c][j], cols[c + 1][j]],
+            [cols[c + 2][j], cols[c + 3][j]],
+        ]
+    };
+    Ok(match speeds {
+        None => SupportKind::Linear(LinearSupport {
+            k: at(0, 0),
+            c: at(0, 4),
+        }),
+        Some(sp) => {
+            ctx.record(&key("speeds"), sp);
+            let n = sp.get_ref().len();
+            SupportKind::Tabulated(TabulatedSupport {
+                speeds_rad_s: sp.get_ref().clone(),
+                k: (0..n).map(|j| at(j, 0)).collect(),
+                c: (0..n).map(|j| at(j, 4)).collect(),
+            })
+        }
+    })
+}
+
+/// The spans of the journal-only keys of a support entry.
+fn journal_spans(s: &RawSupport) -> [(&'static str, Option<Range<usize>>); 6] {
+    [
+        ("diameter", s.diameter.as_ref().map(|v| v.span())),
+        ("length", s.length.as_ref().map(|v| v.span())),
+        ("clearance", s.clearance.as_ref().map(|v| v.span())),
+        ("viscosity", s.viscosity.as_ref().map(|v| v.span())),
+        ("cavitation", s.cavitation.as_ref().map(|v| v.span())),
+        ("grooves", s.grooves.as_ref().map(|v| v.span())),
+    ]
+}
+
+/// A `type = "pinned"` support: rigid, so no coefficient, table or journal key applies.
+fn pinned_support(ctx: &Ctx, prefix: &str, s: &RawSupport) -> Result<SupportKind, ModelError> {
+    let stray = journal_spans(s)
+        .into_iter()
+        .chain(
+            linear_keys(s)
+                .iter()
+                .map(|(k, o)| (*k, o.as_ref().map(|v| v.span()))),
+        )
+        .chain([("speeds", s.speeds.as_ref().map(|v| v.span()))])
+        .find(|(_, sp)| sp.is_some());
+    if let Some((k, Some(sp))) = stray {
+        return Err(ctx.err(
+            format!("{prefix}.{k}"),
+            sp,
+            format!("`{k}` does not apply to a pinned (rigid) support"),
+        ));
+    }
+    Ok(SupportKind::Pinned)
 }
 
 fn journal_support(
@@ -347,6 +417,13 @@ fn journal_support(
     let key = |k: &str| format!("{prefix}.{k}");
     if let Some((k, Some(x))) = linear_keys(s).iter().find(|(_, o)| o.is_some()) {
         return Err(ctx.err(key(k), x.span(), format!("`{k}` belongs to `type = \"linear\"`; a journal's coefficients come from the film solve")));
+    }
+    if let Some(sp) = &s.speeds {
+        return Err(ctx.err(
+            key("speeds"),
+            sp.span(),
+            "`speeds` belongs to a tabulated `type = \"linear\"` support",
+        ));
     }
     let req = |k: &str, o: &Option<S<f64>>| -> Result<f64, ModelError> {
         o.as_ref().map(|v| *v.get_ref()).ok_or_else(|| {

@@ -26,6 +26,7 @@ use std::collections::HashMap;
 
 use super::element::TimoshenkoElement;
 use super::error::ModelError;
+use super::support_table::TabulatedSupport;
 use schema::{serde_error, Ctx, RawModel};
 
 /// The default rig, rigs/three-disk-four-support.toml (see docs/rig.md), embedded so that
@@ -120,6 +121,12 @@ pub struct JournalBearing {
 pub enum SupportKind {
     /// Given stiffness and damping.
     Linear(LinearSupport),
+    /// Stiffness and damping as tables over spin speed, interpolated linearly
+    /// ([`TabulatedSupport`]).
+    Tabulated(TabulatedSupport),
+    /// A rigid (pinned) support: x = y = 0 at the node, rotations free. The analyses
+    /// eliminate the two DOFs exactly (no penalty spring).
+    Pinned,
     /// A hydrodynamic journal bearing; its coefficients come from the film solve at the
     /// coupled equilibrium.
     Journal(JournalBearing),
@@ -280,7 +287,7 @@ impl RotorModel {
             .enumerate()
             .filter_map(|(i, s)| match &s.kind {
                 SupportKind::Journal(j) => Some((i, s, j)),
-                SupportKind::Linear(_) => None,
+                _ => None,
             })
             .collect()
     }

@@ -88,20 +88,29 @@ pub(super) struct RawSupport {
     pub(super) z: Option<S<f64>>,
     #[serde(rename = "type")]
     pub(super) kind: S<String>,
-    pub(super) kxx: Option<S<f64>>,
-    pub(super) kxy: Option<S<f64>>,
-    pub(super) kyx: Option<S<f64>>,
-    pub(super) kyy: Option<S<f64>>,
-    pub(super) cxx: Option<S<f64>>,
-    pub(super) cxy: Option<S<f64>>,
-    pub(super) cyx: Option<S<f64>>,
-    pub(super) cyy: Option<S<f64>>,
+    pub(super) kxx: Option<S<RawCoef>>,
+    pub(super) kxy: Option<S<RawCoef>>,
+    pub(super) kyx: Option<S<RawCoef>>,
+    pub(super) kyy: Option<S<RawCoef>>,
+    pub(super) cxx: Option<S<RawCoef>>,
+    pub(super) cxy: Option<S<RawCoef>>,
+    pub(super) cyx: Option<S<RawCoef>>,
+    pub(super) cyy: Option<S<RawCoef>>,
+    pub(super) speeds: Option<S<Vec<f64>>>,
     pub(super) diameter: Option<S<f64>>,
     pub(super) length: Option<S<f64>>,
     pub(super) clearance: Option<S<f64>>,
     pub(super) viscosity: Option<S<f64>>,
     pub(super) cavitation: Option<S<String>>,
     pub(super) grooves: Option<S<Vec<S<Vec<f64>>>>>,
+}
+
+/// A linear-support coefficient: one number, or a table (one value per `speeds` entry).
+#[derive(Deserialize)]
+#[serde(untagged)]
+pub(super) enum RawCoef {
+    One(f64),
+    Table(Vec<f64>),
 }
 
 #[derive(Deserialize)]

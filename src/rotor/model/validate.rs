@@ -37,6 +37,8 @@ impl RotorModel {
             check_node(&format!("supports[{i}].node"), s.node, n_nodes)?;
             match &s.kind {
                 SupportKind::Linear(l) => validate_linear(i, l)?,
+                SupportKind::Tabulated(t) => t.validate(|k| format!("supports[{i}].{k}"))?,
+                SupportKind::Pinned => {}
                 SupportKind::Journal(j) => validate_journal(i, j)?,
             }
         }
