@@ -9,9 +9,10 @@
 //! inner source is empty, and the whole analysis (Campbell, critical speeds, unbalance)
 //! runs on the linear supports alone.
 
+use super::error::DynamicsError;
 use super::sources::{CoefficientSource, FixedSource, JournalCoefficients};
-use super::{rpm_to_rad_s, DynamicsError};
 use crate::rotor::{Assembly, TabulatedSupportAt};
+use crate::units::rpm_to_rad_s;
 
 /// Journal coefficients from `inner` plus the tabulated supports at each speed.
 pub struct WithSupportTables<'a, S> {

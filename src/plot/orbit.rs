@@ -3,8 +3,11 @@
 //! drawn by the line chart ([`super::draw_line_chart`]), so they share its axes, legend,
 //! hover and CSV.
 
+use super::axes::ChartLayout;
+use super::csv::{csv_field, csv_line, csv_num};
+use super::error::PlotError;
 use super::lines::{draw_line_chart, LineChartData, PointMarker, Series, SeriesKind};
-use super::{csv_field, csv_line, csv_num, ChartLayout, PlotError, Style};
+use super::style::Style;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};

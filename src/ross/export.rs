@@ -13,7 +13,7 @@ use std::collections::BTreeSet;
 
 use toml::{Table, Value};
 
-use super::RossError;
+use super::error::RossError;
 use crate::rotor::{RotorModel, StructuralDamping, SupportKind};
 
 /// Stiffness (N/m) standing for a pinned support in the exported ROSS file.

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use toml::{Table, Value};
 
-use super::RossError;
+use super::error::RossError;
 use crate::rotor::element::{section_area, section_inertia};
 use crate::rotor::{
     Disk, EndLoad, LinearSupport, Material, RotorModel, ShaftSegment, StructuralDamping, Support,
