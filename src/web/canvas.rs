@@ -236,8 +236,6 @@ fn hover_of(d: &Drawn, px: f64, py: f64) -> Option<HoverHit> {
     }
 }
 
-/// The page's charts (main thread).
-
 /// What `loadDatabase` hands the page: the part of the [`crate::view::DatabaseSummary`] it
 /// shows. (The whole summary also carries the bootstrap seed, a u64 beyond JavaScript's safe
 /// integers, which serde-wasm-bindgen rightly refuses.)
@@ -276,6 +274,7 @@ impl From<&crate::view::DatabaseSummary> for LoadedDatabase {
     }
 }
 
+/// The page's charts (main thread).
 #[wasm_bindgen]
 pub struct Charts {
     board: Board,
