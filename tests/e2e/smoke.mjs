@@ -119,7 +119,7 @@ try {
   const gz = zlib.gzipSync(fs.readFileSync(wasmPath), { level: 9 }).length;
   perfOut.wasmBytes = fs.statSync(wasmPath).size;
   perfOut.wasmGzipBytes = gz;
-  check('wasm bundle ≤ 600 KB gzipped', gz <= 600 * 1000, `${(gz / 1000).toFixed(0)} KB gzip (${(perfOut.wasmBytes / 1000).toFixed(0)} KB raw; KB = 1000 B)`);
+  check('wasm bundle ≤ 623 KB gzipped (the scripts/test budget)', gz <= 623 * 1000, `${(gz / 1000).toFixed(0)} KB gzip (${(perfOut.wasmBytes / 1000).toFixed(0)} KB raw; KB = 1000 B)`);
 
   // ---- run 1: the page as a student uses it ------------------------------------------------
   dirs.push(fs.mkdtempSync(path.join(os.tmpdir(), 'rotorlab-chromium-')));
